@@ -1,0 +1,81 @@
+# Helpers that keep each folder's CMakeLists.txt to a few lines.
+#
+#   lamina_add_children(DIR)          add every immediate subfolder of DIR that has
+#                                     a CMakeLists.txt (recursively, folder by folder)
+#   lamina_add_library(NAME [DEPS ...])
+#                                     a static library from the *.cpp files of the
+#                                     current folder; includes are rooted at the repo
+#   lamina_add_test_suite(NAME LABEL L [DEPS ...])
+#                                     one GoogleTest executable from the *_test.cpp
+#                                     files of the current folder, registered with CTest
+#   lamina_add_executable(NAME [DEPS ...])
+#                                     a program from the *.cpp files of the current folder
+
+function(lamina_add_children dir)
+  if(IS_ABSOLUTE "${dir}")
+    set(abs "${dir}")
+  else()
+    set(abs "${CMAKE_CURRENT_SOURCE_DIR}/${dir}")
+  endif()
+  if(EXISTS "${abs}/CMakeLists.txt")
+    add_subdirectory("${abs}")
+    return()
+  endif()
+  file(GLOB children LIST_DIRECTORIES true "${abs}/*")
+  list(SORT children)
+  foreach(child IN LISTS children)
+    if(IS_DIRECTORY "${child}")
+      lamina_add_children("${child}")
+    endif()
+  endforeach()
+endfunction()
+
+function(lamina_apply_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                         -Wno-sign-conversion)
+  if(LAMINA_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(LAMINA_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                           -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+function(lamina_add_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+  lamina_apply_warnings(${name})
+  if(LAMINA_SANITIZE)
+    target_link_options(${name} INTERFACE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+function(lamina_add_executable name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+  lamina_apply_warnings(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+function(lamina_add_test_suite name)
+  cmake_parse_arguments(ARG "" "LABEL" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
+  file(GLOB support CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+  add_executable(${name} ${sources} ${support})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    LAMINA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LAMINA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    LAMINA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  lamina_apply_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
+endfunction()

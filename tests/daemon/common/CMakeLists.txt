@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_daemon_common LABEL daemon DEPS lamina_daemon_common)
