@@ -1,0 +1,250 @@
+// OpenCASCADE face → Lamina Face (see face_conversion.hpp).
+//
+// Surfaces: planes, cylinders, cones, spheres, tori, revolutions and
+// extrusions are first restricted to the face's (u, v) box (they may be
+// infinite), then converted exactly by GeomConvert; offset and other surfaces
+// that have no exact B-spline form are approximated within the trim chord
+// error. Conversion may change the parametrisation (a circle's angle becomes a
+// rational parameter), so trim points are mapped through 3D onto the new
+// surface whenever the parameters differ (ParameterMap).
+#include "daemon/cad_import/face_conversion.hpp"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <GCPnts_QuasiUniformDeflection.hxx>
+#include <Geom2d_Curve.hxx>
+#include <GeomConvert.hxx>
+#include <GeomConvert_ApproxSurface.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_Surface.hxx>
+#include <ShapeAnalysis_Surface.hxx>
+#include <Standard_Failure.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColStd_Array2OfReal.hxx>
+#include <TColgp_Array2OfPnt.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Wire.hxx>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace lamina::cad {
+namespace {
+
+Handle(Geom_BSplineSurface) to_bspline(const Handle(Geom_Surface)& surface, double u0, double u1,
+                                       double v0, double v1, double tolerance,
+                                       const std::string& where) {
+    Handle(Geom_BSplineSurface) bspline = Handle(Geom_BSplineSurface)::DownCast(surface);
+    if (!bspline.IsNull()) {
+        bspline = Handle(Geom_BSplineSurface)::DownCast(bspline->Copy());
+    } else {
+        Handle(Geom_Surface) bounded = surface;
+        if (!surface->IsKind(STANDARD_TYPE(Geom_RectangularTrimmedSurface)))
+            bounded = new Geom_RectangularTrimmedSurface(surface, u0, u1, v0, v1);
+        try {
+            bspline = GeomConvert::SurfaceToBSplineSurface(bounded);
+        } catch (const Standard_Failure&) {
+            bspline.Nullify();
+        }
+        if (bspline.IsNull()) {
+            GeomConvert_ApproxSurface approx(bounded, tolerance, GeomAbs_C1, GeomAbs_C1, 9, 9,
+                                             200, 0);
+            if (!approx.HasResult())
+                throw InputError(where + ": its surface cannot be converted to a B-spline");
+            bspline = approx.Surface();
+        }
+    }
+    if (bspline->IsUPeriodic()) bspline->SetUNotPeriodic();
+    if (bspline->IsVPeriodic()) bspline->SetVNotPeriodic();
+    return bspline;
+}
+
+std::vector<double> flat_knots(const TColStd_Array1OfReal& knots,
+                               const TColStd_Array1OfInteger& multiplicities) {
+    std::vector<double> flat;
+    for (int i = knots.Lower(); i <= knots.Upper(); ++i)
+        for (int m = 0; m < multiplicities(i); ++m) flat.push_back(knots(i));
+    return flat;
+}
+
+NurbsSurface to_lamina_surface(const Handle(Geom_BSplineSurface)& s) {
+    NurbsSurface out;
+    out.degree_u = s->UDegree();
+    out.degree_v = s->VDegree();
+    TColStd_Array1OfReal uk(1, s->NbUKnots()), vk(1, s->NbVKnots());
+    TColStd_Array1OfInteger um(1, s->NbUKnots()), vm(1, s->NbVKnots());
+    s->UKnots(uk);
+    s->VKnots(vk);
+    s->UMultiplicities(um);
+    s->VMultiplicities(vm);
+    out.knots_u = flat_knots(uk, um);
+    out.knots_v = flat_knots(vk, vm);
+    out.rows = s->NbUPoles();
+    out.cols = s->NbVPoles();
+    out.control_points.resize(static_cast<std::size_t>(out.rows * out.cols));
+    for (int i = 0; i < out.rows; ++i) {
+        for (int j = 0; j < out.cols; ++j) {
+            const gp_Pnt p = s->Pole(i + 1, j + 1);
+            out.cp(i, j) = WeightedPoint{{p.X(), p.Y(), p.Z()}, s->Weight(i + 1, j + 1)};
+        }
+    }
+    return out;
+}
+
+// Parameters along an edge at which its 3D chord error stays within `chord`.
+std::vector<double> edge_parameters(const TopoDS_Edge& edge, double first, double last,
+                                    double chord) {
+    std::vector<double> params;
+    if (!BRep_Tool::Degenerated(edge)) {
+        BRepAdaptor_Curve curve(edge);
+        GCPnts_QuasiUniformDeflection sampler(curve, chord, first, last);
+        if (sampler.IsDone() && sampler.NbPoints() >= 2) {
+            for (int i = 1; i <= sampler.NbPoints(); ++i) params.push_back(sampler.Parameter(i));
+            return params;
+        }
+    }
+    const int steps = 16;  // degenerate edge (a pole): a straight run in (u, v)
+    for (int i = 0; i <= steps; ++i) params.push_back(first + (last - first) * i / steps);
+    return params;
+}
+
+double signed_area(const TrimLoop& loop) {
+    double a = 0;
+    for (std::size_t i = 0, n = loop.size(); i < n; ++i) a += cross(loop[i], loop[(i + 1) % n]);
+    return a / 2;
+}
+
+bool same_parametrisation(const Handle(Geom_Surface)& original,
+                          const Handle(Geom_BSplineSurface)& converted, double u0, double u1,
+                          double v0, double v1) {
+    for (int i = 0; i <= 4; ++i) {
+        for (int j = 0; j <= 4; ++j) {
+            const double u = u0 + (u1 - u0) * i / 4, v = v0 + (v1 - v0) * j / 4;
+            if (original->Value(u, v).Distance(converted->Value(u, v)) > 1e-9) return false;
+        }
+    }
+    return true;
+}
+
+// Exact conversion of an elementary surface (or a revolution or extrusion)
+// re-parametrises each direction on its own: S(u, v) = B(f(u), g(v)) with f
+// and g monotone. The map tabulates f and g from interior points (where the
+// projection onto B is unambiguous), pins the ends to B's domain, and polishes
+// each mapped point by a projection started from the tabulated guess, so a
+// point on a seam never jumps to the other side.
+class ParameterMap {
+public:
+    ParameterMap(const Handle(Geom_Surface)& original, const Handle(Geom_BSplineSurface)& converted,
+                 double u0, double u1, double v0, double v1)
+        : original_(original), projector_(new ShapeAnalysis_Surface(converted)),
+          u0_(u0), u1_(u1), v0_(v0), v1_(v1) {
+        identity_ = same_parametrisation(original, converted, u0, u1, v0, v1);
+        if (identity_) return;
+        double bu0, bu1, bv0, bv1;
+        converted->Bounds(bu0, bu1, bv0, bv1);
+        const double um = (u0 + u1) / 2, vm = (v0 + v1) / 2;
+        f_ = tabulate(u0, u1, bu0, bu1, [&](double u) { return original->Value(u, vm); }, true);
+        g_ = tabulate(v0, v1, bv0, bv1, [&](double v) { return original->Value(um, v); }, false);
+    }
+
+    gp_Pnt2d map(gp_Pnt2d uv) const {
+        if (identity_) return uv;
+        const gp_Pnt2d guess(lookup(f_, u0_, u1_, uv.X()), lookup(g_, v0_, v1_, uv.Y()));
+        const gp_Pnt p = original_->Value(uv.X(), uv.Y());
+        const gp_Pnt2d polished = projector_->NextValueOfUV(guess, p, 1e-9, -1.0);
+        // Keep the guess where the polish wandered (a pole or a seam).
+        return polished.Distance(guess) < 1e-3 * (1 + std::abs(guess.X()) + std::abs(guess.Y()))
+                   ? polished
+                   : guess;
+    }
+
+private:
+    static constexpr int kSamples = 256;
+
+    template <class Point>
+    std::vector<double> tabulate(double a, double b, double ba, double bb, Point point,
+                                 bool along_u) const {
+        std::vector<double> table(kSamples + 1);
+        table.front() = ba;
+        table.back() = bb;
+        for (int i = 1; i < kSamples; ++i) {
+            const gp_Pnt2d uv = projector_->ValueOfUV(point(a + (b - a) * i / kSamples), 1e-9);
+            table[static_cast<std::size_t>(i)] = along_u ? uv.X() : uv.Y();
+        }
+        return table;
+    }
+
+    static double lookup(const std::vector<double>& table, double a, double b, double x) {
+        if (b <= a) return table.front();
+        double t = (x - a) / (b - a) * kSamples;
+        t = std::clamp(t, 0.0, static_cast<double>(kSamples));
+        const auto i = std::min(static_cast<std::size_t>(t), static_cast<std::size_t>(kSamples - 1));
+        const double frac = t - static_cast<double>(i);
+        return table[i] + (table[i + 1] - table[i]) * frac;
+    }
+
+    Handle(Geom_Surface) original_;
+    Handle(ShapeAnalysis_Surface) projector_;
+    double u0_, u1_, v0_, v1_;
+    bool identity_ = true;
+    std::vector<double> f_, g_;
+};
+
+}  // namespace
+
+Face convert_face(const TopoDS_Face& face, double chord, const std::string& where) {
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+    if (surface.IsNull()) throw InputError(where + ": the face has no surface");
+    Handle(Geom_BSplineSurface) bspline = to_bspline(surface, u0, u1, v0, v1, chord, where);
+    const ParameterMap parameters(surface, bspline, u0, u1, v0, v1);
+
+    Face out;
+    out.surface = to_lamina_surface(bspline);
+    out.reversed = face.Orientation() == TopAbs_REVERSED;
+
+    const TopoDS_Wire outer = BRepTools::OuterWire(face);
+    std::vector<TrimLoop> holes;
+    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
+        const TopoDS_Wire wire = TopoDS::Wire(w.Current());
+        TrimLoop loop;
+        for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) {
+            const TopoDS_Edge edge = e.Current();
+            double first, last;
+            Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
+            if (pcurve.IsNull()) throw InputError(where + ": an edge has no curve on the face");
+            std::vector<double> params = edge_parameters(edge, first, last, chord);
+            if (edge.Orientation() == TopAbs_REVERSED) std::reverse(params.begin(), params.end());
+            for (std::size_t k = 0; k + 1 < params.size(); ++k) {  // the last point starts the next edge
+                const gp_Pnt2d uv = parameters.map(pcurve->Value(params[k]));
+                const Vec2 q{uv.X(), uv.Y()};
+                if (loop.empty() || distance(loop.back(), q) > 1e-12) loop.push_back(q);
+            }
+        }
+        if (loop.size() >= 2 && distance(loop.front(), loop.back()) <= 1e-12) loop.pop_back();
+        if (loop.size() < 3) continue;
+        const bool is_outer = wire.IsSame(outer);
+        const double area = signed_area(loop);
+        if ((is_outer && area < 0) || (!is_outer && area > 0)) std::reverse(loop.begin(), loop.end());
+        if (is_outer)
+            out.trim.insert(out.trim.begin(), std::move(loop));
+        else
+            holes.push_back(std::move(loop));
+    }
+    for (auto& h : holes) out.trim.push_back(std::move(h));
+    if (!out.trim.empty() && signed_area(out.trim.front()) < 0)
+        throw InputError(where + ": the face has holes but no outer loop");
+    return out;
+}
+
+}  // namespace lamina::cad
