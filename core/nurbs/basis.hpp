@@ -18,4 +18,11 @@ std::vector<double> basis_functions(const std::vector<double>& knots, int degree
 std::vector<std::vector<double>> basis_derivatives(const std::vector<double>& knots, int degree,
                                                    int span, double t, int order);
 
+// Allocation-free forms for the evaluators: `values` receives degree + 1
+// numbers; `derivatives` (if not null) the first derivatives of the same functions.
+void basis_functions_into(const std::vector<double>& knots, int degree, int span, double t,
+                          double* values);
+void basis_with_first_derivatives(const std::vector<double>& knots, int degree, int span,
+                                  double t, double* values, double* derivatives);
+
 }  // namespace lamina

@@ -29,7 +29,10 @@ std::string at(const std::string& what, std::size_t index) {
 
 void validate_knot_vector(const std::vector<double>& knots, int degree, int control_point_count,
                           const std::string& what) {
-    if (degree < 1) fail(what, "degree " + std::to_string(degree) + " must be at least 1");
+    if (degree < 1 || degree > kMaxDegree) {
+        fail(what, "degree " + std::to_string(degree) + " must be between 1 and " +
+                       std::to_string(kMaxDegree));
+    }
     if (control_point_count < degree + 1) {
         fail(what, std::to_string(control_point_count) + " control points are too few for degree " +
                        std::to_string(degree) + " (need at least " + std::to_string(degree + 1) +

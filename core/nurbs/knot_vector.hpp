@@ -8,8 +8,12 @@
 
 namespace lamina {
 
+// The highest degree the kernel accepts (as OpenCASCADE's B-spline surfaces);
+// evaluation keeps per-degree scratch arrays on the stack up to this size.
+inline constexpr int kMaxDegree = 25;
+
 // Checks that `knots` is a valid clamped knot vector for `control_point_count`
-// control points of the given degree: degree >= 1, at least degree + 1 control
+// control points of the given degree: 1 <= degree <= kMaxDegree, at least degree + 1 control
 // points, size == control_point_count + degree + 1, every knot finite,
 // non-decreasing, the first and last knots repeated degree + 1 times (clamped),
 // no interior knot repeated more than degree times, and a non-empty domain.
