@@ -1,1 +1,1 @@
-lamina_add_library(lamina_daemon_common DEPS lamina_core_base)
+lamina_add_library(lamina_daemon_common DEPS lamina_core_base lamina_core_model)
