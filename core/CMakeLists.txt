@@ -12,7 +12,7 @@ foreach(child IN LISTS children)
 endforeach()
 
 add_library(lamina_core INTERFACE)
-foreach(part nurbs model slice toolpath gcode import)
+foreach(part nurbs model slice toolpath gcode import mesh)
   if(TARGET lamina_core_${part})
     target_link_libraries(lamina_core INTERFACE lamina_core_${part})
   endif()

@@ -10,14 +10,11 @@
 #include <string_view>
 #include <vector>
 
+#include "core/geometry/triangle.hpp"
 #include "core/geometry/vec.hpp"
 #include "core/model/model.hpp"
 
 namespace lamina {
-
-struct Triangle {
-    Vec3 a, b, c;
-};
 
 struct MeshImport {
     Model model;
