@@ -6,8 +6,12 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/import/stl_reader.hpp"
 #include "core/model/model_json.hpp"
 #include "daemon/common/file_io.hpp"
+#ifdef LAMINA_HAVE_CAD_IMPORT
+#include "daemon/cad_import/cad_import.hpp"
+#endif
 
 namespace lamina {
 namespace {
@@ -21,14 +25,34 @@ std::string lower_case_extension(const std::string& path) {
 
 }  // namespace
 
-Model load_model_file(const std::string& path) {
+bool is_model_file(const std::string& path) {
+    const std::string extension = lower_case_extension(path);
+    return extension == ".json" || extension == ".stl" || extension == ".step" ||
+           extension == ".stp" || extension == ".iges" || extension == ".igs";
+}
+
+Model load_model_file(const std::string& path, std::vector<std::string>* warnings,
+                      const ModelLoadOptions& options) {
+    auto keep = [&](std::vector<std::string> found) {
+        if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
+    };
     const std::string extension = lower_case_extension(path);
     if (extension == ".json") return parse_model_json(read_file(path), path);
-    if (extension == ".step" || extension == ".stp" || extension == ".iges" || extension == ".igs")
+    if (extension == ".step" || extension == ".stp" || extension == ".iges" || extension == ".igs") {
+#ifdef LAMINA_HAVE_CAD_IMPORT
+        CadImport imported = import_cad_file(path, {options.tolerance_mm / 10});
+        keep(std::move(imported.warnings));
+        return std::move(imported.model);
+#else
         throw InputError(path + ": STEP support not built (STEP and IGES need the OpenCASCADE importer)");
-    if (extension == ".stl")
-        throw InputError(path + ": STL not supported yet (Lamina slices exact NURBS solids; "
-                                "give a .json model)");
+#endif
+    }
+    if (extension == ".stl") {
+        const std::string name = std::filesystem::path(path).stem().string();
+        MeshImport mesh = mesh_to_model(parse_stl(read_file(path), path), name);
+        keep(std::move(mesh.warnings));
+        return std::move(mesh.model);
+    }
     throw InputError(path + ": unknown model file type '" + extension +
                      "' (expected .json, .step, .stp, .iges, .igs or .stl)");
 }

@@ -1,18 +1,30 @@
 // Loading a model file at the edge of the program: reads the bytes
 // (file_io.hpp) and hands them to the reader for the file's extension.
 // .json is the native `lamina-nurbs` format; STEP/IGES (.step, .stp, .iges,
-// .igs) and STL are refused with a clear message until their importers land.
+// .igs) go through the OpenCASCADE importer when it is built (otherwise a
+// clear "STEP support not built"); .stl meshes become flat faces.
 // Errors are InputError naming the path (and, from the reader, body, face and
 // field). Called on whichever thread loads the job (the CLI's main thread,
 // the daemon's slicing worker).
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/model/model.hpp"
 
 namespace lamina {
 
-Model load_model_file(const std::string& path);
+struct ModelLoadOptions {
+    double tolerance_mm = 0.02;  // τ: trim loops of imported faces are discretised within τ/10
+};
+
+// Warnings from the importers (an open shell, repaired mesh facets, a face
+// trimmed on the wrong side) are appended to `warnings` when it is given.
+Model load_model_file(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                      const ModelLoadOptions& options = {});
+
+// Whether load_model_file can read files with this path's extension here.
+bool is_model_file(const std::string& path);
 
 }  // namespace lamina
