@@ -1,0 +1,428 @@
+// The delivery engine (see delivery_engine.hpp). Sending (pump, probes,
+// emergency stop) comes first, then the replies (ok, resend, temperatures,
+// the rest), then time (deadlines, probes).
+#include "drivers/link/delivery_engine.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+
+#include "core/error.hpp"
+#include "drivers/link/framing.hpp"
+
+namespace lamina::link {
+
+namespace {
+FlowLimits effective_limits(const EngineOptions& options) {
+    FlowLimits limits = options.flow;
+    if (options.ping_pong) limits.max_lines = 1;
+    return limits;
+}
+
+template <class... Ts>
+struct Overloaded : Ts... {
+    using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+}  // namespace
+
+DeliveryEngine::DeliveryEngine(EngineOptions options, EngineEvents events)
+    : options_(std::move(options)), events_(std::move(events)),
+      history_(options_.history_lines > 0
+                   ? std::max(options_.history_lines,
+                              SendHistory::capacity_for_window(effective_limits(options_).max_lines))
+                   : SendHistory::capacity_for_window(effective_limits(options_).max_lines)),
+      window_(effective_limits(options_)), ok_after_resend_(options_.ok_after_resend) {}
+
+// ---- stream control -------------------------------------------------------
+
+void DeliveryEngine::transition(StreamEvent event) {
+    const auto next = next_state(state_, event);
+    if (!next) {
+        throw std::logic_error(std::string("stream: ") + to_string(event) + " is not allowed when " +
+                               to_string(state_));
+    }
+    if (*next == state_) return;
+    state_ = *next;
+    if (events_.state_changed) events_.state_changed(state_);
+}
+
+bool DeliveryEngine::active() const {
+    return state_ == StreamState::streaming || state_ == StreamState::paused ||
+           state_ == StreamState::draining;
+}
+
+void DeliveryEngine::start(LineSource& source, TimePoint now, bool renumber) {
+    if (state_ != StreamState::idle) {
+        throw std::logic_error(std::string("stream: cannot start while ") + to_string(state_));
+    }
+    source_ = &source;
+    job_acknowledged_ = 0;
+    pending_.reset();
+    if (renumber) {
+        renumbered_from_ = next_n_;
+        next_n_ = 0;
+        highest_sent_ = -1;
+        last_acknowledged_n_ = -1;
+        pending_ = "M110 N0";
+        pending_tag_ = control;
+    }
+    transition(StreamEvent::start);
+    pump(now);
+}
+
+void DeliveryEngine::pause() {
+    if (state_ == StreamState::streaming || state_ == StreamState::draining) transition(StreamEvent::pause);
+}
+
+void DeliveryEngine::resume(TimePoint now) {
+    if (state_ != StreamState::paused) return;
+    transition(StreamEvent::resume);
+    pump(now);
+}
+
+void DeliveryEngine::fail(const std::string& reason) {
+    if (!active()) {
+        if (events_.log) events_.log("no stream to fail: " + reason);
+        return;
+    }
+    transition(StreamEvent::fail);
+    pending_.reset();
+    reset_link();
+    if (events_.failed) events_.failed({reason, last_acknowledged_n_, job_acknowledged_});
+}
+
+void DeliveryEngine::clear_failure() { transition(StreamEvent::clear); }
+
+void DeliveryEngine::reset_link() {
+    window_.clear();
+    replay_cursor_.reset();
+    replayed_n_.reset();
+    coalesce_budget_ = 0;
+    same_n_replays_ = 0;
+    oks_to_swallow_ = 0;
+    resend_ok_wait_until_.reset();
+    deadline_.reset();
+    stall_probe_at_.reset();
+    failed_probes_ = 0;
+}
+
+// ---- sending --------------------------------------------------------------
+
+void DeliveryEngine::pump(TimePoint now) {
+    while (active() && !resend_ok_wait_until_) {
+        if (replay_cursor_) {
+            if (*replay_cursor_ > highest_sent_ || !history_.contains(*replay_cursor_)) {
+                replay_cursor_.reset();
+                continue;
+            }
+            const std::string& framed = history_.line(*replay_cursor_);
+            if (!window_.may_send(framed.size() + 1)) break;
+            const long long n = (*replay_cursor_)++;
+            send_framed(n, framed, true, now);
+            continue;
+        }
+        if (state_ != StreamState::streaming) break;
+        if (!pending_) {
+            pending_ = source_->next();
+            pending_tag_ = job;
+            if (!pending_) {
+                if (source_->exhausted()) transition(StreamEvent::source_exhausted);
+                break;
+            }
+        }
+        std::string framed;
+        try {
+            framed = encode_line(next_n_, *pending_);
+        } catch (const InputError& error) {
+            fail(std::string("invalid line: ") + error.what());
+            return;
+        }
+        if (!window_.may_send(framed.size() + 1)) break;
+        pending_.reset();
+        const long long n = next_n_++;
+        history_.record(n, framed, pending_tag_);
+        highest_sent_ = n;
+        send_framed(n, framed, false, now);
+    }
+    finish_if_drained();
+}
+
+void DeliveryEngine::send_framed(long long n, const std::string& framed, bool replay, TimePoint now) {
+    events_.write(framed + "\n");
+    window_.on_sent(n, framed.size() + 1);
+    if (window_.lines_in_flight() == 1) restart_deadline(now);
+    if (events_.line_sent) events_.line_sent(n, replay);
+}
+
+void DeliveryEngine::send_probe(TimePoint now, bool counted) {
+    const long long n = next_n_++;
+    const std::string framed = encode_line(n, "M105");
+    history_.record(n, framed, probe);
+    highest_sent_ = n;
+    if (events_.log) {
+        events_.log("probe N" + std::to_string(n) + (counted ? " (deadline missed, probe " +
+                                                                   std::to_string(failed_probes_) + ")"
+                                                             : " (stalled after a resend or wait)"));
+    }
+    send_framed(n, framed, false, now);
+    if (counted) deadline_ = now + options_.deadlines.ordinary;
+}
+
+void DeliveryEngine::emergency_stop() {
+    std::string bytes = "M112\n";
+    for (const char* command : {"M112", "M104 S0", "M140 S0"}) {
+        const long long n = next_n_++;
+        std::string framed = encode_line(n, command);
+        bytes += framed + "\n";
+        history_.record(n, std::move(framed), control);
+        highest_sent_ = n;
+    }
+    events_.write_urgent(std::move(bytes));
+    fail("emergency stop");
+}
+
+void DeliveryEngine::finish_if_drained() {
+    if (state_ == StreamState::draining && window_.lines_in_flight() == 0 && !replay_cursor_ &&
+        !resend_ok_wait_until_) {
+        deadline_.reset();
+        stall_probe_at_.reset();
+        transition(StreamEvent::all_acknowledged);
+    }
+}
+
+// ---- acknowledgements -----------------------------------------------------
+
+void DeliveryEngine::acknowledged(long long n, TimePoint /*now*/) {
+    last_acknowledged_n_ = n;
+    failed_probes_ = 0;
+    if (renumbered_from_) renumbered_from_.reset();
+    if (replayed_n_ && n >= *replayed_n_) {  // the replay got through: stale requests are over
+        replayed_n_.reset();
+        coalesce_budget_ = 0;
+        same_n_replays_ = 0;
+        stall_probe_at_.reset();
+    }
+    if (history_.contains(n) && history_.tag(n) == job) {
+        ++job_acknowledged_;
+        if (events_.acknowledged) events_.acknowledged(n, job_acknowledged_);
+    }
+}
+
+void DeliveryEngine::acknowledge_oldest(TimePoint now) {
+    const auto n = window_.acknowledge_oldest();
+    if (!n) {
+        if (events_.log) events_.log("extra ok ignored (nothing in flight)");
+        return;
+    }
+    acknowledged(*n, now);
+    restart_deadline(now);
+}
+
+void DeliveryEngine::acknowledge_through(long long n, TimePoint now) {
+    while (!window_.in_flight().empty() && window_.in_flight().front().n <= n) {
+        const auto acked = window_.acknowledge_oldest();
+        acknowledged(*acked, now);
+    }
+    restart_deadline(now);
+}
+
+void DeliveryEngine::restart_deadline(TimePoint now) {
+    if (window_.lines_in_flight() == 0) {
+        deadline_.reset();
+        return;
+    }
+    deadline_ = now + deadline_for(body_of(window_.in_flight().front().n), options_.deadlines).budget;
+}
+
+std::string DeliveryEngine::body_of(long long n) const {
+    if (!history_.contains(n)) return {};
+    const std::string& framed = history_.line(n);
+    const std::size_t space = framed.find(' ');
+    const std::size_t star = framed.rfind('*');
+    if (space == std::string::npos || star == std::string::npos || star < space) return {};
+    return framed.substr(space + 1, star - space - 1);
+}
+
+std::optional<long long> DeliveryEngine::first_in_flight_m105() const {
+    for (const InFlightLine& line : window_.in_flight()) {
+        if (command_word(body_of(line.n)) == "M105") return line.n;
+    }
+    return std::nullopt;
+}
+
+bool DeliveryEngine::probe_in_flight() const {
+    for (const InFlightLine& line : window_.in_flight()) {
+        if (history_.contains(line.n) && history_.tag(line.n) == probe) return true;
+    }
+    return false;
+}
+
+// ---- replies --------------------------------------------------------------
+
+void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
+    const Reply reply = parse_reply(line);
+    if (events_.reply) events_.reply(reply, line);
+    if (stall_probe_at_) stall_probe_at_ = now + options_.stall_probe_after;
+    const bool resend = std::holds_alternative<ResendReply>(reply);
+    std::visit(Overloaded{
+                   [&](const OkReply& ok) { handle_ok(ok, now); },
+                   [&](const ResendReply& r) { handle_resend(r.line, now); },
+                   [&](const CommErrorReply&) {
+                       if (active()) stall_probe_at_ = now + options_.stall_probe_after;
+                   },
+                   [&](const BusyReply&) {
+                       failed_probes_ = 0;
+                       restart_deadline(now);
+                   },
+                   [&](const WaitReply&) {
+                       if (active() && window_.lines_in_flight() > 0 && !probe_in_flight()) {
+                           send_probe(now, false);
+                       }
+                   },
+                   [&](const StartReply&) {
+                       fail("printer reset");
+                       reset_link();
+                       if (events_.printer_reset) events_.printer_reset();
+                   },
+                   [&](const TemperatureReply& t) { handle_temperatures(t.temperatures, now); },
+                   [&](const FatalReply& f) { fail("printer halted: " + f.message); },
+                   [&](const auto&) {},
+               },
+               reply);
+    if (!resend && !std::holds_alternative<OkReply>(reply)) last_reply_was_resend_ = false;
+    pump(now);
+}
+
+void DeliveryEngine::handle_temperatures(const Temperatures& temperatures, TimePoint now) {
+    if (events_.temperatures) events_.temperatures(temperatures);
+    if (window_.lines_in_flight() == 0) return;
+    const CommandDeadline deadline =
+        deadline_for(body_of(window_.in_flight().front().n), options_.deadlines);
+    if (deadline.temperature_reports_extend || deadline.any_report_extends) {
+        failed_probes_ = 0;
+        restart_deadline(now);
+    }
+}
+
+void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
+    if (ok.buffer_free) window_.on_buffer_free(*ok.buffer_free);
+    if (ok.temperatures) handle_temperatures(*ok.temperatures, now);
+    const auto& in_flight = window_.in_flight();
+    if (ok.line && !in_flight.empty() && *ok.line >= in_flight.front().n && *ok.line <= highest_sent_) {
+        acknowledge_through(*ok.line, now);  // ADVANCED_OK names the line: lost oks repaired
+        return;
+    }
+    if (ok.temperatures) {
+        if (const auto m105 = first_in_flight_m105()) {  // an M105's answer: all before it got through
+            acknowledge_through(*m105, now);
+            return;
+        }
+    }
+    if (oks_to_swallow_ > 0 || resend_ok_wait_until_) {
+        take_resend_ok(now);
+        return;
+    }
+    if (ok.line && !in_flight.empty() && *ok.line < in_flight.front().n) return;  // repeated news
+    acknowledge_oldest(now);
+}
+
+void DeliveryEngine::take_resend_ok(TimePoint now) {
+    if (resend_ok_wait_until_) {
+        if (ok_after_resend_ == OkAfterResend::detect) {
+            ok_after_resend_ = OkAfterResend::yes;
+            if (events_.log) events_.log("firmware sends ok after resend");
+        }
+        resend_ok_wait_until_.reset();
+        pump(now);
+        return;
+    }
+    --oks_to_swallow_;
+}
+
+void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
+    const bool back_to_back = last_reply_was_resend_ && replayed_n_ == requested;
+    last_reply_was_resend_ = true;
+    if (!active()) {
+        if (events_.log) events_.log("resend request for " + std::to_string(requested) + " ignored: no stream");
+        return;
+    }
+    long long n = requested;
+    if (renumbered_from_ && n == *renumbered_from_ && history_.contains(0)) n = 0;  // M110 was lost
+    if (!history_.contains(n) && n != highest_sent_ + 1) {
+        const std::string held = history_.size() == 0 ? std::string("nothing")
+                                                      : std::to_string(history_.oldest()) + ".." +
+                                                            std::to_string(history_.newest());
+        fail("resend outside history: printer asked for line " + std::to_string(requested) +
+             ", history holds " + held);
+        return;
+    }
+    if (replayed_n_ == n && (back_to_back || coalesce_budget_ > 0)) {  // the same request again
+        if (!back_to_back) --coalesce_budget_;
+        if (ok_after_resend_ == OkAfterResend::yes) ++oks_to_swallow_;
+        return;
+    }
+    same_n_replays_ = (replayed_n_ == n) ? same_n_replays_ + 1 : 1;
+    if (same_n_replays_ >= options_.resend_loop_limit) {
+        fail("resend loop at line " + std::to_string(n));
+        return;
+    }
+    // Everything below n got through; everything from n on is sent again.
+    coalesce_budget_ = 0;
+    while (!window_.in_flight().empty() && window_.in_flight().front().n < n) {
+        acknowledged(*window_.acknowledge_oldest(), now);
+    }
+    coalesce_budget_ = window_.forget_from(n) - 1;  // lines after n already on their way
+    coalesce_budget_ = std::max(coalesce_budget_, 0);
+    window_.fall_back();
+    replayed_n_ = n;
+    ++replays_;
+    if (events_.resend) events_.resend(n);
+    if (n <= highest_sent_) replay_cursor_ = n;
+    stall_probe_at_ = now + options_.stall_probe_after;
+    switch (ok_after_resend_) {
+        case OkAfterResend::yes: ++oks_to_swallow_; break;
+        case OkAfterResend::detect: resend_ok_wait_until_ = now + options_.ok_after_resend_wait; break;
+        case OkAfterResend::no: break;
+    }
+    restart_deadline(now);
+}
+
+// ---- time -----------------------------------------------------------------
+
+void DeliveryEngine::on_tick(TimePoint now) {
+    if (resend_ok_wait_until_ && now >= *resend_ok_wait_until_) {
+        resend_ok_wait_until_.reset();
+        if (ok_after_resend_ == OkAfterResend::detect) {
+            ok_after_resend_ = OkAfterResend::no;
+            if (events_.log) events_.log("firmware sends no ok after resend");
+        }
+    }
+    if (!active()) return;
+    if (stall_probe_at_ && now >= *stall_probe_at_) {
+        stall_probe_at_.reset();
+        coalesce_budget_ = 0;  // silence: no stale request is on its way any more
+        if (!probe_in_flight()) send_probe(now, false);
+    }
+    if (deadline_ && now >= *deadline_) {
+        if (failed_probes_ >= options_.max_failed_probes) {
+            fail("printer unresponsive: no answer to " + std::to_string(failed_probes_) + " probes");
+            return;
+        }
+        ++failed_probes_;
+        send_probe(now, true);
+    }
+    pump(now);
+}
+
+std::optional<TimePoint> DeliveryEngine::next_wakeup() const {
+    std::optional<TimePoint> earliest = resend_ok_wait_until_;
+    for (const auto& t : {deadline_, stall_probe_at_}) {
+        if (t && active() && (!earliest || *t < *earliest)) earliest = t;
+    }
+    return earliest;
+}
+
+}  // namespace lamina::link

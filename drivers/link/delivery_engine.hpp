@@ -1,0 +1,175 @@
+// The delivery engine: the whole host side of the line protocol as pure code
+// (PROTOCOL.md "Delivery", "Flow control", "Timeouts"). It numbers and frames
+// lines pulled from a LineSource, keeps the history, answers resend requests
+// exactly (coalescing repeats of the same N, with or without an `ok` after the
+// resend, cutting off resend loops), keeps the flow window, watches each
+// command's deadline and probes with numbered M105s, detects resets and fatal
+// replies, and puts an emergency stop ahead of everything. It does no I/O:
+// bytes go out through `write`/`write_urgent` callbacks, replies come in as
+// lines, and time is a parameter of every call, so tests drive it with a fake
+// clock. PrinterLink runs it on the io_context thread.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "drivers/link/command_deadline.hpp"
+#include "drivers/link/flow_window.hpp"
+#include "drivers/link/reply.hpp"
+#include "drivers/link/send_history.hpp"
+#include "drivers/link/stream_state.hpp"
+
+namespace lamina::link {
+
+using TimePoint = std::chrono::steady_clock::time_point;
+
+// Where the lines come from. next() returns nullopt when no line is ready yet;
+// exhausted() says whether more will ever come.
+class LineSource {
+public:
+    virtual ~LineSource() = default;
+    virtual std::optional<std::string> next() = 0;
+    virtual bool exhausted() const = 0;
+};
+
+// Does the firmware send `ok` after `Resend:`? Marlin does, some do not.
+enum class OkAfterResend { detect, yes, no };
+
+struct EngineOptions {
+    FlowLimits flow;
+    bool ping_pong = false;            // one line in flight, whatever flow.max_lines says
+    DeadlineOptions deadlines;
+    int max_failed_probes = 3;         // then "printer unresponsive"
+    int resend_loop_limit = 10;        // the same N this many times: "resend loop at line N"
+    OkAfterResend ok_after_resend = OkAfterResend::detect;
+    // While detecting: how long to wait for the `ok` after the first resend.
+    Duration ok_after_resend_wait = std::chrono::milliseconds(100);
+    // After a resend or communication error, a printer silent this long is
+    // probed (a lost resend request or a lost `ok`); such probes are not counted
+    // as failed ones.
+    Duration stall_probe_after = std::chrono::milliseconds(1000);
+    std::size_t history_lines = 0;     // 0: SendHistory::capacity_for_window
+};
+
+// Why a stream stopped, and where: the last line the printer acknowledged.
+struct StreamFailure {
+    std::string reason;                  // "printer reset", "resend loop at line 17", …
+    long long last_acknowledged_n = -1;  // wire number (N) of the last acknowledged line
+    long long job_lines_acknowledged = 0;
+};
+
+struct EngineEvents {
+    std::function<void(std::string bytes)> write;         // in order
+    std::function<void(std::string bytes)> write_urgent;  // ahead of anything queued
+    std::function<void(long long n, bool replay)> line_sent;
+    // A line of the stream's source was acknowledged (count so far).
+    std::function<void(long long n, long long job_lines_acknowledged)> acknowledged;
+    std::function<void(long long n)> resend;              // one per replay (not per request)
+    std::function<void(const Temperatures&)> temperatures;
+    std::function<void(StreamState)> state_changed;
+    std::function<void(const StreamFailure&)> failed;
+    std::function<void()> printer_reset;                  // `start` seen
+    std::function<void(const Reply&, std::string_view line)> reply;  // every reply line
+    std::function<void(const std::string& message)> log;
+};
+
+class DeliveryEngine {
+public:
+    DeliveryEngine(EngineOptions options, EngineEvents events);
+
+    // Begins streaming `source` (which must outlive the stream). With
+    // `renumber`, the stream starts with `N0 M110 N0` so its lines are 1, 2, …
+    // Precondition: state() is idle (call clear_failure() after a failure).
+    void start(LineSource& source, TimePoint now, bool renumber = true);
+    // New lines may be available from the source: send what credit allows.
+    void pump(TimePoint now);
+    // One line from the printer.
+    void on_line(std::string_view line, TimePoint now);
+    // Check deadlines; call at next_wakeup() (or any time).
+    void on_tick(TimePoint now);
+    // The earliest time on_tick has something to do, if any.
+    std::optional<TimePoint> next_wakeup() const;
+
+    void pause();
+    void resume(TimePoint now);
+    // Raw `M112\n`, a numbered M112, heaters off — all ahead of anything
+    // queued; the stream fails with "emergency stop".
+    void emergency_stop();
+    // The stream fails with `reason` (device gone, user abort …).
+    void fail(const std::string& reason);
+    void clear_failure();
+    // Forget everything in flight (after a reconnect); keeps the line counter.
+    void reset_link();
+
+    StreamState state() const { return state_; }
+    long long lines_in_flight() const { return window_.lines_in_flight(); }
+    long long job_lines_acknowledged() const { return job_acknowledged_; }
+    long long last_acknowledged_n() const { return last_acknowledged_n_; }
+    long long resends() const { return replays_; }
+    long long next_line_number() const { return next_n_; }
+    const FlowWindow& window() const { return window_; }
+
+private:
+    enum Tag { control = 0, job = 1, probe = 2 };
+
+    void transition(StreamEvent event);
+    bool active() const;
+    void send_new(const std::string& text, Tag tag, TimePoint now);
+    void send_framed(long long n, const std::string& framed, bool replay, TimePoint now);
+    void send_probe(TimePoint now, bool counted);
+    void acknowledge_oldest(TimePoint now);
+    void acknowledge_through(long long n, TimePoint now);
+    void acknowledged(long long n, TimePoint now);
+    void restart_deadline(TimePoint now);
+    void finish_if_drained();
+
+    void handle_ok(const OkReply& ok, TimePoint now);
+    void handle_resend(long long n, TimePoint now);
+    void handle_temperatures(const Temperatures& temperatures, TimePoint now);
+    void take_resend_ok(TimePoint now);
+    void stop_resend_wait();
+    std::optional<long long> first_in_flight_m105() const;
+    bool probe_in_flight() const;
+    std::string body_of(long long n) const;
+
+    EngineOptions options_;
+    EngineEvents events_;
+    StreamState state_ = StreamState::idle;
+    LineSource* source_ = nullptr;
+    std::optional<std::string> pending_;  // pulled from the source, waiting for credit
+    Tag pending_tag_ = job;
+
+    long long next_n_ = 0;
+    long long highest_sent_ = -1;
+    long long last_acknowledged_n_ = -1;
+    long long job_acknowledged_ = 0;
+    long long replays_ = 0;
+    SendHistory history_;
+    FlowWindow window_;
+
+    // Resend state: the replay cursor (next line to resend), the N replayed
+    // last, how many more requests for it are explained by lines sent before
+    // the replay (coalesced), how often the same N was replayed in a row.
+    std::optional<long long> replay_cursor_;
+    std::optional<long long> replayed_n_;
+    int coalesce_budget_ = 0;
+    bool last_reply_was_resend_ = false;
+    int same_n_replays_ = 0;
+    OkAfterResend ok_after_resend_;
+    int oks_to_swallow_ = 0;
+    std::optional<TimePoint> resend_ok_wait_until_;
+    // Renumbering: until N0 M110 N0 is acknowledged, a request for the old
+    // counter's next number means the M110 was lost.
+    std::optional<long long> renumbered_from_;
+
+    // Deadlines and probes.
+    std::optional<TimePoint> deadline_;
+    std::optional<TimePoint> stall_probe_at_;
+    int failed_probes_ = 0;
+};
+
+}  // namespace lamina::link
