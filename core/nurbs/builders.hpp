@@ -9,56 +9,39 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 #include "core/geometry/vec.hpp"
 #include "core/model/model.hpp"
+#include "core/nurbs/revolution.hpp"
 #include "core/nurbs/surface.hpp"
 
 namespace lamina {
 
-// A rational B-spline curve in the half-plane containing the axis: point.x is
-// the distance from the axis (>= 0), point.z the position along it; point.y
-// is ignored. knots.size() == points.size() + degree + 1, clamped.
-struct RationalProfile {
-    int degree = 1;
-    std::vector<double> knots;
-    std::vector<WeightedPoint> points;
-};
-
-// The full revolution of `profile` about the axis through axis_origin along
-// axis_direction (need not be unit). u in [0,1] goes once round the axis
-// (degree 2, 9 control points, knots 0,0,0,¼,¼,½,½,¾,¾,1,1,1), v follows
-// the profile's own knots. Su × Sv points to the right of the profile's
-// direction of travel: for a profile running from the axis' start upwards at
-// positive radius, that is away from the axis.
-NurbsSurface make_revolution(const RationalProfile& profile, Vec3 axis_origin,
-                             Vec3 axis_direction);
-
-// Sphere, poles on the z axis (one face, two degenerate pole rows).
+// Sphere, poles on the z axis (one face, two degenerate pole rows; v runs
+// from the south pole to the north pole).
 Body make_sphere(Vec3 center, double radius, std::string name = "sphere");
 // Torus with axis z: major radius to the tube's centre circle, minor radius of the tube.
 Body make_torus(Vec3 center, double major_radius, double minor_radius,
                 std::string name = "torus");
-// Cone, apex up at base_center + (0, 0, height), with its base disk.
+// Cone, apex up at base_center + (0, 0, height). Faces: lateral (v from the
+// base rim to the apex), base disk.
 Body make_cone(Vec3 base_center, double base_radius, double height, std::string name = "cone");
-// Cylinder along any axis (wall + two cap disks).
+// Cylinder along any axis. Faces: wall (v from axis_start to axis_end), the
+// cap disk at axis_start, the cap disk at axis_end.
 Body make_cylinder(Vec3 axis_start, Vec3 axis_end, double radius,
                    std::string name = "cylinder");
-// Axis-aligned box: six bilinear faces.
+// Axis-aligned box: six bilinear faces, in the order −z, +z, −x, +x, −y, +y.
 Body make_box(Vec3 min, Vec3 max, std::string name = "box");
 // ONE closed body: a base block [base_min, base_min + base_size] with a block
 // of top_size (smaller in x and y) centred on its top. The base's top face is
-// split into four rectangles around the upper block's footprint.
+// split into four rectangles around the upper block's footprint. Faces: the
+// base's bottom and four sides (−x, +x, −y, +y), the four step rectangles,
+// the upper block's top and four sides (14 bilinear faces).
 Body make_stepped_block(Vec3 base_min, Vec3 base_size, Vec3 top_size,
                         std::string name = "stepped");
-// A spherical shell: outer sphere facing out, inner sphere facing the centre.
+// A spherical shell. Faces: the outer sphere (facing out), the inner sphere
+// (reversed: its outward normal points towards the centre, into the void).
 Body make_hollow_sphere(Vec3 center, double outer_radius, double inner_radius,
                         std::string name = "hollow_sphere");
-
-// A flat disk of `radius` centred at `center` in the plane perpendicular to
-// `normal`, its Su × Sv pointing along `normal` (degree 2 × 1, u round the rim,
-// v from the centre outwards; the centre row is degenerate).
-NurbsSurface make_disk(Vec3 center, Vec3 normal, double radius);
 
 }  // namespace lamina
