@@ -267,6 +267,20 @@ Body read_body(const Json& value, std::size_t index, const Place& model_place, d
     return body;
 }
 
+// "line 3, column 14: " for the first occurrence of `literal`, or "".
+std::string position_of(std::string_view text, const std::string& literal) {
+    const auto at = literal.empty() ? std::string_view::npos : text.find(literal);
+    if (at == std::string_view::npos) return "";
+    std::size_t line = 1, line_start = 0;
+    for (std::size_t k = 0; k < at; ++k) {
+        if (text[k] == '\n') {
+            ++line;
+            line_start = k + 1;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(at - line_start + 1) + ": ";
+}
+
 Json parse_text(std::string_view text, const std::string& source_name) {
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
         throw InputError(source_name + ": the file is empty");
@@ -279,6 +293,15 @@ Json parse_text(std::string_view text, const std::string& source_name) {
         const bool at_end = e.byte >= text.size();
         throw InputError(source_name + ": not valid JSON" + (at_end ? " (the file is truncated)" : "") +
                          ": " + detail + " (byte " + std::to_string(e.byte) + ")");
+    } catch (const Json::out_of_range& e) {
+        // A literal beyond the range of a double ("1e999"): nlohmann names the
+        // literal but not where it is, so find it to give line and column.
+        const std::string detail = e.what();
+        const auto open = detail.find('\'');
+        const auto close = detail.rfind('\'');
+        const std::string literal = open < close ? detail.substr(open + 1, close - open - 1) : "";
+        throw InputError(source_name + ": " + position_of(text, literal) + "the number " + literal +
+                         " is beyond the range of a double (not a finite number)");
     }
 }
 
