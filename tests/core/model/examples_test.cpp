@@ -118,7 +118,7 @@ TEST(ExampleModels, RoundTripThroughJsonIsBitIdentical) {
 }
 
 // examples/models/NAME.json were written by `lamina example NAME -o FILE`;
-// if a builder changes, they must be regenerated (see examples/models/README.md).
+// if a builder changes, regenerate them with that command (the test says which).
 TEST(ExampleModels, CommittedFilesAreWhatTheBuildersWriteToday) {
     for (const std::string& name : example_model_names()) {
         const std::string path = std::string(LAMINA_SOURCE_DIR) + "/examples/models/" + name + ".json";
