@@ -76,7 +76,7 @@ public:
     void stop();
 
 private:
-    std::unique_ptr<MockEngine> engine_;
+    std::shared_ptr<MockEngine> engine_;
 };
 
 // A MockPrinter on its own io_context and thread, for tests.
