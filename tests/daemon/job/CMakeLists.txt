@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_daemon_job LABEL daemon DEPS lamina_daemon_job)
