@@ -1,0 +1,60 @@
+// Control-net bounds and the flatness bound of a rational Bezier patch.
+//
+// Flatness: with A the homogeneous patch, W its weight and B the bilinear
+// interpolation of the corner points, S − B = (A − W·B) / W. A − W·B is a
+// polynomial of degree (p + 1, q + 1); its Bernstein coefficients C_kl follow
+// from the product rule for Bernstein polynomials, and
+//   |S − B| <= max |C_kl| / min w_ij
+// because Bernstein polynomials are a non-negative partition of unity and W is
+// a convex combination of the (positive) weights. For a polynomial patch this
+// is the classic bound max |P_ij − B(i/p, j/q)| or better; it is zero for a
+// bilinear patch.
+#include "core/nurbs/patch_bounds.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace lamina {
+
+Box3 control_bounds(const BezierPatch& patch) {
+    Box3 box;
+    for (const Vec4& p : patch.control_points) box.add(p.project());
+    return box;
+}
+
+double flatness_deviation(const BezierPatch& patch) {
+    const int p = patch.degree_u;
+    const int q = patch.degree_v;
+    // Corners Q[i'][j'] of the bilinear interpolation (i' along u).
+    const std::array<std::array<Vec3, 2>, 2> corner{
+        {{patch.cp(0, 0).project(), patch.cp(0, q).project()},
+         {patch.cp(p, 0).project(), patch.cp(p, q).project()}}};
+    double min_weight = std::numeric_limits<double>::infinity();
+    for (const Vec4& cp : patch.control_points) min_weight = std::min(min_weight, cp.w);
+
+    // C(p, i) / C(p + 1, k) for i = k − i': (p + 1 − k)/(p + 1) if i' = 0, k/(p + 1) if i' = 1.
+    auto factor = [](int degree, int k, int shift) {
+        return shift == 0 ? double(degree + 1 - k) / (degree + 1) : double(k) / (degree + 1);
+    };
+    double worst = 0;
+    for (int k = 0; k <= p + 1; ++k) {
+        for (int l = 0; l <= q + 1; ++l) {
+            Vec3 c;
+            for (int di = 0; di <= 1; ++di) {
+                for (int dj = 0; dj <= 1; ++dj) {
+                    const int i = k - di;
+                    const int j = l - dj;
+                    if (i < 0 || i > p || j < 0 || j > q) continue;
+                    const Vec4& a = patch.cp(i, j);
+                    const Vec3 offset = Vec3{a.x, a.y, a.z} - corner[static_cast<std::size_t>(di)][static_cast<std::size_t>(dj)] * a.w;
+                    c = c + offset * (factor(p, k, di) * factor(q, l, dj));
+                }
+            }
+            worst = std::max(worst, norm(c));
+        }
+    }
+    return worst / min_weight;
+}
+
+}  // namespace lamina
