@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_drivers_mock LABEL drivers DEPS lamina_drivers_mock)
