@@ -32,7 +32,7 @@ bool is_model_file(const std::string& path) {
 }
 
 Model load_model_file(const std::string& path, std::vector<std::string>* warnings,
-                      const ModelLoadOptions& options) {
+                      [[maybe_unused]] const ModelLoadOptions& options) {
     auto keep = [&](std::vector<std::string> found) {
         if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
     };
