@@ -270,7 +270,9 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
     std::visit(Overloaded{
                    [&](const OkReply& ok) { handle_ok(ok, now); },
                    [&](const ResendReply& r) { handle_resend(r.line, now); },
-                   [&](const CommErrorReply&) {
+                   [&](const CommErrorReply& error) {
+                       last_error_was_line_number_ =
+                           error.message.find("Line Number is not") != std::string::npos;
                        if (active()) stall_probe_at_ = now + options_.stall_probe_after;
                    },
                    [&](const BusyReply&) {
@@ -344,7 +346,9 @@ void DeliveryEngine::take_resend_ok(TimePoint now) {
 
 void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     const bool back_to_back = last_reply_was_resend_ && replayed_n_ == requested;
+    const bool after_line_number_error = last_error_was_line_number_;
     last_reply_was_resend_ = true;
+    last_error_was_line_number_ = true;  // unknown until the next error line
     if (!active()) {
         if (events_.log) events_.log("resend request for " + std::to_string(requested) + " ignored: no stream");
         return;
@@ -359,8 +363,12 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
              ", history holds " + held);
         return;
     }
-    if (replayed_n_ == n && (back_to_back || coalesce_budget_ > 0)) {  // the same request again
-        if (!back_to_back) --coalesce_budget_;
+    // The same request again: repeated back to back (Repetier style, one ok
+    // for all), or caused by a line that was already on its way behind the
+    // bad one (one ok each). A checksum error after the replay is genuine.
+    if (replayed_n_ == n && back_to_back) return;
+    if (replayed_n_ == n && coalesce_budget_ > 0 && after_line_number_error) {
+        --coalesce_budget_;
         if (ok_after_resend_ == OkAfterResend::yes) ++oks_to_swallow_;
         return;
     }

@@ -158,6 +158,10 @@ private:
     std::optional<long long> replayed_n_;
     int coalesce_budget_ = 0;
     bool last_reply_was_resend_ = false;
+    // The communication error just before a resend request: Marlin reports
+    // "Line Number is not Last Line Number+1" for lines that were behind the
+    // bad one (stale requests) and "checksum mismatch" for a corrupted line.
+    bool last_error_was_line_number_ = false;
     int same_n_replays_ = 0;
     OkAfterResend ok_after_resend_;
     int oks_to_swallow_ = 0;

@@ -181,13 +181,14 @@ TEST(DeliveryEngine, CoalescesRepetierStyleTripleResends) {
     h.reply("ok");
     h.reply("Error:checksum mismatch, Last Line: 0");
     h.reply("Resend: 1");
-    h.reply("ok");
     h.reply("Resend: 1");
-    h.reply("ok");
     h.reply("Resend: 1");
     h.reply("ok");
     EXPECT_EQ(h.times_sent(1), 2);
     EXPECT_EQ(h.resends.size(), 1u);
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);  // the one ok belongs to the resend
+    for (int i = 0; i < 8; ++i) h.reply("ok");
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 8);
 }
 
 TEST(DeliveryEngine, KeepsCreditExactWithoutOkAfterResend) {
@@ -222,6 +223,41 @@ TEST(DeliveryEngine, OkAfterResendIsNotCountedAsCredit) {
     EXPECT_EQ(h.engine.lines_in_flight(), 1);
     h.reply("ok");
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 1);
+}
+
+TEST(DeliveryEngine, AChecksumErrorAfterTheReplayIsAGenuineNewRequest) {
+    Harness h(window_of(4));
+    ListSource source(moves(8));
+    h.engine.start(source, h.now);
+    h.reply("ok");  // N1..N4 in flight, N1 is corrupted; N2..N4 were flushed silently
+    h.reply("Error:checksum mismatch, Last Line: 0");
+    h.reply("Resend: 1");
+    h.reply("ok");
+    EXPECT_EQ(h.times_sent(1), 2);
+    h.reply("Error:checksum mismatch, Last Line: 0");  // the replay was corrupted too
+    h.reply("Resend: 1");
+    h.reply("ok");
+    EXPECT_EQ(h.times_sent(1), 3);
+}
+
+TEST(DeliveryEngine, ASilentPrinterAfterAResendIsProbedSoon) {
+    EngineOptions options = window_of(4);
+    options.stall_probe_after = 200ms;
+    Harness h(options);
+    ListSource source(moves(8));
+    h.engine.start(source, h.now);
+    h.reply("ok");
+    h.reply("Error:checksum mismatch, Last Line: 0");  // the resend request itself is lost
+    const std::size_t mark = h.wire.size();
+    h.advance(199ms);
+    EXPECT_EQ(h.wire.size(), mark);
+    h.advance(2ms);
+    ASSERT_EQ(h.wire.size(), mark + 1);
+    EXPECT_NE(h.wire.back().find(" M105*"), std::string::npos);
+    h.reply("Error:Line Number is not Last Line Number+1, Last Line: 0");
+    h.reply("Resend: 1");
+    h.reply("ok");
+    EXPECT_EQ(h.times_sent(1), 2);
 }
 
 TEST(DeliveryEngine, StopsAResendLoop) {
