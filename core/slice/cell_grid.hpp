@@ -1,0 +1,74 @@
+// The layer's sparse grid of τ × τ cells (ALGORITHM.md step 5): only cells
+// that hold a sample (or that a later step names) are stored, in a hash
+// table keyed by the cell index — never a dense bed-sized array. Each cell
+// records which of its two voxels (τ below / τ above the plane) hold
+// samples, its named state, the sample nearest the plane and whether an
+// exact crossing lies in it. Cells live in a vector in insertion order, so
+// every pass costs the number of stored cells. Reused between layers.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/slice/cell_state.hpp"
+
+namespace lamina {
+
+struct Cell {
+    int ix = 0, iy = 0;
+    bool below = false;      // lower voxel holds a sample
+    bool above = false;      // upper voxel holds a sample
+    bool in_plane = false;   // holds a sample of a patch lying in the plane
+    bool crossing = false;   // holds an exact crossing of a real contour
+    bool gap_filled = false; // became strong by gap filling
+    CellState state = CellState::empty;
+    int best_sample = -1;    // the sample with the smallest |height|
+    double best_height = 0;
+    int component = -1;      // set by separation
+};
+
+class CellGrid {
+public:
+    void reset(double cell_size, Vec2 origin = {});
+    double cell_size() const { return cell_size_; }
+    Vec2 origin() const { return origin_; }
+
+    int ix_of(double x) const;
+    int iy_of(double y) const;
+    Vec2 centre(const Cell& cell) const;
+
+    // The cell at (ix, iy), created EMPTY if absent.
+    Cell& at(int ix, int iy);
+    // The cell at (ix, iy) or nullptr.
+    Cell* find(int ix, int iy);
+    const Cell* find(int ix, int iy) const;
+    int index_of(int ix, int iy) const;  // −1 if absent
+
+    // Records a sample at p with signed height (z − z_plane); marks voxels.
+    void add_sample(Vec2 p, double height, double tolerance, int sample_index, bool in_plane);
+
+    std::vector<Cell>& cells() { return cells_; }
+    const std::vector<Cell>& cells() const { return cells_; }
+    std::size_t size() const { return cells_.size(); }
+
+    // Voxel states: weak_below / weak_above / strong / empty from the voxel flags.
+    void classify_voxels();
+
+private:
+    static std::uint64_t key(int ix, int iy) {
+        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+               static_cast<std::uint32_t>(iy);
+    }
+    void grow();
+
+    double cell_size_ = 1;
+    Vec2 origin_;
+    std::vector<Cell> cells_;
+    std::vector<std::uint64_t> keys_;
+    std::vector<int> slots_;  // index into cells_, −1 empty
+    std::size_t mask_ = 0;
+};
+
+}  // namespace lamina

@@ -1,0 +1,196 @@
+// Merging, chaining, bridging and orienting exact crossings.
+#include "core/slice/contour_chains.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+namespace lamina {
+namespace {
+
+// Crossings closer than this are the same point of the intersection (mm).
+constexpr double merge_distance_mm = 1e-7;
+// A closed chain whose area / perimeter is below this encloses nothing (mm).
+constexpr double degenerate_width_mm = 1e-9;
+
+std::int64_t bucket_key(long long bx, long long by) {
+    return static_cast<std::int64_t>(bx) * 73856093LL ^ static_cast<std::int64_t>(by) * 19349663LL;
+}
+
+double perimeter(const std::vector<Vec2>& points, bool closed) {
+    double length = 0;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) length += distance(points[i], points[i + 1]);
+    if (closed && points.size() > 1) length += distance(points.back(), points.front());
+    return length;
+}
+
+}  // namespace
+
+double signed_area(const std::vector<Vec2>& ring) {
+    double area = 0;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) area += cross(ring[i], ring[(i + 1) % n]);
+    return area / 2;
+}
+
+std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body, double tolerance,
+                                           std::vector<Vec2>* degenerate_points) {
+    // 1. Merge coinciding crossings into nodes (bucketed by 1e-6 mm).
+    node_of_.assign(samples.crossings.size(), -1);
+    node_position_.clear();
+    node_normal_.clear();
+    std::unordered_multimap<std::int64_t, int> buckets;
+    const double bucket = 1e-6;
+    for (std::size_t c = 0; c < samples.crossings.size(); ++c) {
+        const Crossing& crossing = samples.crossings[c];
+        if (crossing.body != body) continue;
+        long long bx = std::llround(crossing.position.x / bucket);
+        long long by = std::llround(crossing.position.y / bucket);
+        int found = -1;
+        for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+            for (long long dy = -1; dy <= 1 && found < 0; ++dy) {
+                auto range = buckets.equal_range(bucket_key(bx + dx, by + dy));
+                for (auto it = range.first; it != range.second; ++it)
+                    if (distance(node_position_[static_cast<std::size_t>(it->second)],
+                                 crossing.position) <= merge_distance_mm) {
+                        found = it->second;
+                        break;
+                    }
+            }
+        if (found < 0) {
+            found = static_cast<int>(node_position_.size());
+            node_position_.push_back(crossing.position);
+            node_normal_.push_back(crossing.normal);
+            buckets.emplace(bucket_key(bx, by), found);
+        } else {
+            node_normal_[static_cast<std::size_t>(found)] =
+                node_normal_[static_cast<std::size_t>(found)] + crossing.normal;
+        }
+        node_of_[c] = found;
+    }
+    // 2. Edges between nodes.
+    std::size_t node_count = node_position_.size();
+    adjacency_.assign(node_count, {});
+    edges_.clear();
+    for (const CrossingLink& link : samples.links) {
+        int a = node_of_[static_cast<std::size_t>(link.a)], b = node_of_[static_cast<std::size_t>(link.b)];
+        if (a < 0 || b < 0 || a == b) continue;
+        adjacency_[static_cast<std::size_t>(a)].push_back(static_cast<int>(edges_.size()));
+        adjacency_[static_cast<std::size_t>(b)].push_back(static_cast<int>(edges_.size()));
+        edges_.emplace_back(a, b);
+    }
+    edge_used_.assign(edges_.size(), false);
+    // 3. Walk chains: first from nodes of odd degree (open ends), then loops.
+    struct Chain {
+        std::vector<int> nodes;
+        bool closed;
+    };
+    std::vector<Chain> chains;
+    auto walk = [&](int start) {
+        Chain chain{{start}, false};
+        int current = start;
+        for (;;) {
+            int next_edge = -1;
+            for (int e : adjacency_[static_cast<std::size_t>(current)])
+                if (!edge_used_[static_cast<std::size_t>(e)]) {
+                    next_edge = e;
+                    break;
+                }
+            if (next_edge < 0) break;
+            edge_used_[static_cast<std::size_t>(next_edge)] = true;
+            auto [a, b] = edges_[static_cast<std::size_t>(next_edge)];
+            current = a == current ? b : a;
+            if (current == start) {
+                chain.closed = true;
+                break;
+            }
+            chain.nodes.push_back(current);
+        }
+        return chain;
+    };
+    for (std::size_t n = 0; n < node_count; ++n)
+        if (adjacency_[n].size() % 2 == 1)
+            while (std::any_of(adjacency_[n].begin(), adjacency_[n].end(),
+                               [&](int e) { return !edge_used_[static_cast<std::size_t>(e)]; }))
+                chains.push_back(walk(static_cast<int>(n)));
+    for (std::size_t n = 0; n < node_count; ++n)
+        while (std::any_of(adjacency_[n].begin(), adjacency_[n].end(),
+                           [&](int e) { return !edge_used_[static_cast<std::size_t>(e)]; }))
+            chains.push_back(walk(static_cast<int>(n)));
+    // 4. Bridge open ends closer than τ (gaps between faces), nearest first.
+    for (bool joined = true; joined;) {
+        joined = false;
+        double best = tolerance;
+        std::size_t bi = 0, bj = 0;
+        bool bi_end = false, bj_end = false;
+        for (std::size_t i = 0; i < chains.size(); ++i) {
+            if (chains[i].closed || chains[i].nodes.empty()) continue;
+            for (std::size_t j = i; j < chains.size(); ++j) {
+                if (chains[j].closed || chains[j].nodes.empty()) continue;
+                for (int ei = 0; ei < 2; ++ei)
+                    for (int ej = 0; ej < 2; ++ej) {
+                        if (i == j && ei == ej) continue;
+                        if (i == j && chains[i].nodes.size() < 3) continue;
+                        int a = ei ? chains[i].nodes.back() : chains[i].nodes.front();
+                        int b = ej ? chains[j].nodes.back() : chains[j].nodes.front();
+                        double d = distance(node_position_[static_cast<std::size_t>(a)],
+                                            node_position_[static_cast<std::size_t>(b)]);
+                        if (d < best) {
+                            best = d;
+                            bi = i;
+                            bj = j;
+                            bi_end = ei;
+                            bj_end = ej;
+                            joined = true;
+                        }
+                    }
+            }
+        }
+        if (!joined) break;
+        if (bi == bj) {
+            chains[bi].closed = true;
+            continue;
+        }
+        std::vector<int> first = chains[bi].nodes, second = chains[bj].nodes;
+        if (!bi_end) std::reverse(first.begin(), first.end());  // join at first's back
+        if (bj_end) std::reverse(second.begin(), second.end());  // second starts at the join
+        first.insert(first.end(), second.begin(), second.end());
+        chains[bi].nodes = std::move(first);
+        chains[bj].nodes.clear();
+    }
+    // 5. Contours: drop degenerate ones, orient closed ones from the normals.
+    std::vector<Contour> contours;
+    for (Chain& chain : chains) {
+        if (chain.nodes.empty()) continue;
+        Contour contour;
+        contour.body = body;
+        contour.closed = chain.closed;
+        for (int n : chain.nodes) contour.points.push_back(node_position_[static_cast<std::size_t>(n)]);
+        double length = perimeter(contour.points, contour.closed);
+        bool degenerate = contour.points.size() < 2 || length <= merge_distance_mm ||
+                          (contour.closed && (contour.points.size() < 3 ||
+                                              std::abs(signed_area(contour.points)) <=
+                                                  degenerate_width_mm * length));
+        if (degenerate) {
+            if (degenerate_points)
+                degenerate_points->insert(degenerate_points->end(), contour.points.begin(),
+                                          contour.points.end());
+            continue;
+        }
+        if (contour.closed) {
+            double alignment = 0;
+            std::size_t n = chain.nodes.size();
+            for (std::size_t i = 0; i < n; ++i) {
+                Vec2 tangent = contour.points[(i + 1) % n] - contour.points[(i + n - 1) % n];
+                Vec3 normal = node_normal_[static_cast<std::size_t>(chain.nodes[i])];
+                alignment += dot(tangent, Vec2{-normal.y, normal.x});
+            }
+            if (alignment < 0) std::reverse(contour.points.begin(), contour.points.end());
+        }
+        contours.push_back(std::move(contour));
+    }
+    return contours;
+}
+
+}  // namespace lamina

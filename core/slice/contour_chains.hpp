@@ -1,0 +1,44 @@
+// Contours from the exact crossings (ALGORITHM.md steps 10–11, refined onto
+// the true intersection): the crossings of one body are merged where they
+// coincide (a crossing on a border shared by two patches or faces is found
+// by both), joined along the sampler's links into chains, open ends closer
+// than τ are bridged (gaps between faces), and every closed chain is
+// oriented from the outward normals so that the material is on its left.
+// Chains that enclose no area (a plane touching along a ruling or at a pole)
+// are dropped: those are touches, found by the cells.
+#pragma once
+
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/slice/layer_samples.hpp"
+
+namespace lamina {
+
+struct Contour {
+    std::vector<Vec2> points;
+    bool closed = true;
+    int body = 0;
+};
+
+class ContourChainer {
+public:
+    // Contours of `body` from out.crossings / out.links (crossings of other
+    // bodies are ignored). `degenerate_points` receives the points of dropped
+    // zero-area chains.
+    std::vector<Contour> build(const LayerSamples& samples, int body, double tolerance,
+                               std::vector<Vec2>* degenerate_points = nullptr);
+
+private:
+    std::vector<int> node_of_;     // crossing → merged node
+    std::vector<Vec2> node_position_;
+    std::vector<Vec3> node_normal_;
+    std::vector<std::vector<int>> adjacency_;  // node → edge ids
+    std::vector<std::pair<int, int>> edges_;
+    std::vector<bool> edge_used_;
+};
+
+// Signed area of a closed polygon (positive: counter-clockwise).
+double signed_area(const std::vector<Vec2>& ring);
+
+}  // namespace lamina

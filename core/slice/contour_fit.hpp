@@ -1,0 +1,32 @@
+// The B-spline of a contour (ALGORITHM.md step 12): a uniform cubic
+// B-spline (periodic when closed) interpolating a subset of the contour's
+// exact points, chosen so that every point lies within τ/2 of the curve,
+// and its discretisation into a ring or polyline at chord error ≤ τ/4.
+//
+// Representation in ContourCurve (degree 3, uniform knots k_j = j − 3):
+// closed: control points c_0 … c_{n+2} with the first three repeated at the
+// end (c_{n} = c_0 …); open: n + 2 control points. The curve passes through
+// the chosen points at the integer parameters 0, 1, …
+#pragma once
+
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/slice/layer.hpp"
+
+namespace lamina {
+
+struct FittedContour {
+    ContourCurve curve;
+    std::vector<Vec2> polyline;  // the discretisation (a ring when closed)
+    double max_deviation = 0;    // largest distance of an input point to the curve
+};
+
+// points: ordered, at least 2 (3 when closed). tolerance: τ.
+FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance);
+
+// The curve at parameter u in [0, segments] (segments = number of spans).
+Vec2 evaluate_curve(const ContourCurve& curve, double u);
+int curve_segments(const ContourCurve& curve);
+
+}  // namespace lamina

@@ -1,0 +1,35 @@
+// Gap filling over the sparse grid: each weak cell looks at its 8 neighbours.
+#include "core/slice/gap_filling.hpp"
+
+#include <vector>
+
+namespace lamina {
+
+int fill_gaps(CellGrid& grid) {
+    std::vector<int> promote;
+    auto& cells = grid.cells();
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i].state != CellState::weak_above) continue;
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+                if (dx == 0 && dy == 0) continue;
+                int j = grid.index_of(cells[i].ix + dx, cells[i].iy + dy);
+                if (j >= 0 && cells[static_cast<std::size_t>(j)].state == CellState::weak_below) {
+                    promote.push_back(static_cast<int>(i));
+                    promote.push_back(j);
+                }
+            }
+    }
+    int count = 0;
+    for (int index : promote) {
+        Cell& cell = cells[static_cast<std::size_t>(index)];
+        if (cell.state != CellState::strong) {
+            cell.state = CellState::strong;
+            cell.gap_filled = true;
+            ++count;
+        }
+    }
+    return count;
+}
+
+}  // namespace lamina

@@ -1,0 +1,14 @@
+// Gap filling (ALGORITHM.md step 7): where a WEAK_ABOVE cell and a
+// WEAK_BELOW cell touch (8-neighbours), the colour changes there, so the
+// surface passes between them; both become STRONG. Each intersection curve
+// is then covered by a band of STRONG cells at most about two cells wide.
+#pragma once
+
+#include "core/slice/cell_grid.hpp"
+
+namespace lamina {
+
+// Returns the number of cells that became STRONG.
+int fill_gaps(CellGrid& grid);
+
+}  // namespace lamina

@@ -1,0 +1,62 @@
+// What sampling one layer produces (ALGORITHM.md step 4), the input of every
+// later step: samples near the plane (position, outward normal, body, face),
+// the exact crossing points where the sampled surface meets the plane with
+// the links that join neighbouring crossings across the surface (marching
+// over each patch's sample grid), and the outlines of patches lying in the
+// plane. Reused between layers (clear() keeps the capacity).
+#pragma once
+
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/slice/layer.hpp"
+
+namespace lamina {
+
+struct Sample {
+    Vec3 position;
+    Vec3 normal;          // outward unit normal (face.reversed applied)
+    double height = 0;    // z − z_plane, snapped to 0 within 1e-9 mm
+    int body = 0;
+    int face = 0;
+    bool in_plane = false;  // from a patch that lies in the plane
+};
+
+// A point on the true intersection of a face with the plane (root-found on
+// the patch to ~1e-12 mm), with the outward normal there.
+struct Crossing {
+    Vec2 position;
+    Vec3 normal;
+    int body = 0;
+    int face = 0;
+};
+
+// Two crossings joined by the surface between them (one cell of a patch grid).
+struct CrossingLink {
+    int a = 0, b = 0;
+};
+
+// A tiny patch lying in the plane: its outline in the plane.
+struct InPlaneFootprint {
+    int body = 0;
+    Ring outline;
+};
+
+struct LayerSamples {
+    std::vector<Sample> samples;
+    std::vector<Crossing> crossings;
+    std::vector<CrossingLink> links;
+    std::vector<InPlaneFootprint> footprints;
+
+    void clear() {
+        samples.clear();
+        crossings.clear();
+        links.clear();
+        footprints.clear();
+    }
+};
+
+// |z − z_plane| at or below this counts as on the plane (mm).
+constexpr double on_plane_epsilon_mm = 1e-9;
+
+}  // namespace lamina

@@ -1,0 +1,193 @@
+// The per-layer pipeline: sweep → sampling → (per body) exact contours, named
+// cells, touches → fits → non-zero union of all bodies. See layer_slicer.hpp.
+#include "core/slice/layer_slicer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/slice/boundary.hpp"
+#include "core/slice/cell_grid.hpp"
+#include "core/slice/contour_chains.hpp"
+#include "core/slice/contour_fit.hpp"
+#include "core/slice/gap_filling.hpp"
+#include "core/slice/layer_samples.hpp"
+#include "core/slice/patch_sampler.hpp"
+#include "core/slice/planar_cells.hpp"
+#include "core/slice/region_union.hpp"
+#include "core/slice/separation.hpp"
+#include "core/slice/touch_builder.hpp"
+
+namespace lamina {
+
+struct LayerSlicer::Engine {
+    const PatchIndex* index;
+    SliceSettings settings;
+    PatchIndex::Sweep sweep;
+    PatchSampler sampler;
+    LayerSamples samples;
+    CellGrid grid;
+    ContourChainer chainer;
+
+    Engine(const PatchIndex& i, const SliceSettings& s) : index(&i), settings(s), sweep(i) {}
+    Layer slice(double z, SliceDiagnostics* diagnostics);
+    void slice_body(int body, double z, Layer& layer, std::vector<Ring>& loops,
+                    std::vector<std::pair<int, Ring>>& body_loops,
+                    std::vector<std::pair<int, Touch>>& touches, SliceDiagnostics* diagnostics);
+};
+
+namespace {
+
+std::string format_z(double z) {
+    std::ostringstream text;
+    text.precision(10);
+    text << z;
+    return text.str();
+}
+
+void check_same_tolerance(const PatchIndex& index, const SliceSettings& settings) {
+    if (std::abs(index.settings().tolerance_mm - settings.tolerance_mm) > 1e-12)
+        throw InputError("slice settings: tolerance " + format_z(settings.tolerance_mm) +
+                         " mm differs from the patch index's " +
+                         format_z(index.settings().tolerance_mm) + " mm; rebuild the index");
+}
+
+}  // namespace
+
+void LayerSlicer::Engine::slice_body(int body, double z, Layer& layer, std::vector<Ring>& loops,
+                                     std::vector<std::pair<int, Ring>>& body_loops,
+                                     std::vector<std::pair<int, Touch>>& touches,
+                                     SliceDiagnostics* diagnostics) {
+    const double tau = settings.tolerance_mm;
+    std::vector<Contour> contours = chainer.build(samples, body, tau);
+    grid.reset(tau);
+    for (std::size_t i = 0; i < samples.samples.size(); ++i) {
+        const Sample& s = samples.samples[i];
+        if (s.body == body)
+            grid.add_sample(s.position.xy(), s.height, tau, static_cast<int>(i), s.in_plane);
+    }
+    for (const Contour& contour : contours)
+        for (const Vec2& p : contour.points)
+            if (Cell* cell = grid.find(grid.ix_of(p.x), grid.iy_of(p.y))) cell->crossing = true;
+    grid.classify_voxels();
+    fill_gaps(grid);
+    std::vector<CellComponent> components = separate_components(grid);
+    for (const CellComponent& component : components) {
+        if (component.has_crossing) {
+            mark_crossing_boundary(grid, component);
+        } else if (component.in_plane) {
+            for (int cell : component.cells)
+                grid.cells()[static_cast<std::size_t>(cell)].state = CellState::boundary;
+        } else if (component.kind == ContactKind::touch_above ||
+                   component.kind == ContactKind::touch_below) {
+            if (auto touch = build_touch(grid, component, samples.samples, tau))
+                touches.emplace_back(body, std::move(*touch));
+        } else {
+            for (int cell : component.cells)
+                grid.cells()[static_cast<std::size_t>(cell)].state = CellState::repaired_exterior;
+        }
+    }
+    const std::string& name = index->model().bodies[static_cast<std::size_t>(body)].name;
+    bool warned = false;
+    for (const Contour& contour : contours) {
+        FittedContour fit = fit_contour(contour.points, contour.closed, tau);
+        if (contour.closed) {
+            loops.push_back(fit.polyline);
+            body_loops.emplace_back(body, fit.polyline);
+        } else if (!warned) {
+            layer.warnings.push_back("body '" + name + "' is not closed at z=" + format_z(z) +
+                                     ": open contour");
+            warned = true;
+        }
+        layer.curves.push_back(std::move(fit.curve));
+    }
+    if (diagnostics) {
+        for (Cell& cell : grid.cells()) {
+            if (cell.state == CellState::empty) cell.state = CellState::exterior;
+            diagnostics->cells.push_back(CellView{cell.ix, cell.iy, cell.state});
+        }
+    }
+}
+
+Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
+    const double tau = settings.tolerance_mm;
+    Layer layer;
+    layer.z = z;
+    const std::vector<const TinyPatch*>& active = sweep.advance_to(z);
+    samples.clear();
+    std::set<int> bodies;
+    const Model& model = index->model();
+    for (const TinyPatch* patch : active) {
+        const Face& face = model.bodies[static_cast<std::size_t>(patch->body)]
+                               .faces[static_cast<std::size_t>(patch->face)];
+        std::size_t before = samples.samples.size() + samples.crossings.size() +
+                             samples.footprints.size();
+        sampler.sample(*patch, face, z, tau, samples);
+        if (samples.samples.size() + samples.crossings.size() + samples.footprints.size() > before)
+            bodies.insert(patch->body);
+    }
+    if (diagnostics) {
+        *diagnostics = SliceDiagnostics{};
+        diagnostics->cell_size = tau;
+        diagnostics->origin = {};
+        diagnostics->sample_count = samples.samples.size();
+        diagnostics->active_patch_count = active.size();
+    }
+    std::vector<Ring> loops;
+    std::vector<std::pair<int, Ring>> body_loops;
+    std::vector<std::pair<int, Touch>> touches;
+    for (int body : bodies) slice_body(body, z, layer, loops, body_loops, touches, diagnostics);
+
+    std::vector<Ring> planar;
+    for (const InPlaneFootprint& footprint : samples.footprints) planar.push_back(footprint.outline);
+    layer.regions = union_regions(loops, planar);
+    // A touch strictly inside another body's material is inside the union: not a touch.
+    for (auto& [body, touch] : touches) {
+        bool inside_other = std::all_of(touch.points.begin(), touch.points.end(), [&](Vec2 p) {
+            int winding = 0;
+            for (const auto& [other, ring] : body_loops)
+                if (other != body) winding += winding_number(ring, p);
+            return winding > 0;
+        });
+        if (!inside_other) layer.touches.push_back(std::move(touch));
+    }
+    if (diagnostics) add_planar_cells(layer.regions, tau, *diagnostics);
+    return layer;
+}
+
+LayerSlicer::LayerSlicer(const PatchIndex& index, const SliceSettings& settings)
+    : engine_(std::make_unique<Engine>(index, settings)) {
+    check_same_tolerance(index, settings);
+}
+LayerSlicer::~LayerSlicer() = default;
+LayerSlicer::LayerSlicer(LayerSlicer&&) noexcept = default;
+LayerSlicer& LayerSlicer::operator=(LayerSlicer&&) noexcept = default;
+
+Layer LayerSlicer::slice(double z, SliceDiagnostics* diagnostics) {
+    if (!std::isfinite(z)) throw InputError("slice height must be a finite number of mm");
+    return engine_->slice(z, diagnostics);
+}
+
+Layer slice_layer(const PatchIndex& index, double z, const SliceSettings& settings,
+                  SliceDiagnostics* diagnostics) {
+    LayerSlicer slicer(index, settings);
+    return slicer.slice(z, diagnostics);
+}
+
+std::vector<double> layer_heights(const Box3& model_bounds, const SliceSettings& settings) {
+    if (!std::isfinite(settings.layer_height_mm) || settings.layer_height_mm <= 0)
+        throw InputError("slice settings: layer height must be a positive number of mm");
+    std::vector<double> heights;
+    if (model_bounds.empty()) return heights;
+    double h = settings.layer_height_mm;
+    for (long long i = 0;; ++i) {
+        double z = model_bounds.min.z + (static_cast<double>(i) + 0.5) * h;
+        if (z > model_bounds.max.z) break;
+        heights.push_back(z);
+    }
+    return heights;
+}
+
+}  // namespace lamina

@@ -1,0 +1,243 @@
+// Adaptive sampling of tiny patches near a plane, with exact crossings.
+#include "core/slice/patch_sampler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/nurbs/bezier_eval.hpp"
+#include "core/nurbs/patch_bounds.hpp"
+#include "core/nurbs/subdivision.hpp"
+#include "core/slice/trim_region.hpp"
+
+namespace lamina {
+namespace {
+
+// Sample spacing as a fraction of τ: below the τ/2 the spec asks for.
+constexpr double spacing_factor = 0.45;
+// A piece is sampled directly once its grid has at most this many points a side.
+constexpr int max_piece_grid = 9;
+// A piece wholly on one side of the plane with a grid larger than this is
+// sampled along its border only (a face nearly parallel to the plane would
+// otherwise cost its whole area / τ²).
+constexpr int max_one_sided_grid = 64;
+constexpr int max_split_depth = 48;
+constexpr int max_root_iterations = 60;
+
+double snap(double height) { return std::abs(height) <= on_plane_epsilon_mm ? 0.0 : height; }
+
+}  // namespace
+
+void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt) {
+    double w_min = std::numeric_limits<double>::infinity(), w_max = 0;
+    for (const Vec4& p : patch.control_points) {
+        w_min = std::min(w_min, p.w);
+        w_max = std::max(w_max, p.w);
+    }
+    double ratio = (w_max / w_min) * (w_max / w_min);
+    double speed_s = 0, speed_t = 0;
+    for (int i = 0; i < patch.rows(); ++i)
+        for (int j = 0; j < patch.cols(); ++j) {
+            Vec3 p = patch.cp(i, j).project();
+            if (i + 1 < patch.rows())
+                speed_s = std::max(speed_s, distance(patch.cp(i + 1, j).project(), p));
+            if (j + 1 < patch.cols())
+                speed_t = std::max(speed_t, distance(patch.cp(i, j + 1).project(), p));
+        }
+    speed_s *= patch.degree_u * ratio;
+    speed_t *= patch.degree_v * ratio;
+    auto count = [&](double speed) {
+        double n = std::ceil(speed / spacing);
+        return static_cast<int>(std::clamp(n, 1.0, 1e6)) + 1;
+    };
+    ns = count(speed_s);
+    nt = count(speed_t);
+}
+
+bool PatchSampler::kept(const BezierPatch& piece, double s, double t) const {
+    if (face_->trim.empty()) return true;
+    return inside_trim(face_->trim, Vec2{piece.domain.u_at(s), piece.domain.v_at(t)});
+}
+
+void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plane,
+                          double tolerance, LayerSamples& out) {
+    face_ = &face;
+    tiny_ = &tiny;
+    z_ = z_plane;
+    tau_ = tolerance;
+    stack_.clear();
+    stack_.push_back(tiny.patch);
+    std::vector<int> depth{0};
+    while (!stack_.empty()) {
+        BezierPatch piece = std::move(stack_.back());
+        stack_.pop_back();
+        int level = depth.back();
+        depth.pop_back();
+        Box3 box = control_bounds(piece);
+        double low = box.min.z - z_, high = box.max.z - z_;
+        if (low > tau_ || high < -tau_) continue;
+        if (std::abs(low) <= on_plane_epsilon_mm && std::abs(high) <= on_plane_epsilon_mm) {
+            add_footprint(piece, out);
+            continue;
+        }
+        int ns = 0, nt = 0;
+        grid_resolution(piece, spacing_factor * tau_, ns, nt);
+        bool one_sided = low > on_plane_epsilon_mm || high < -on_plane_epsilon_mm;
+        if (one_sided && std::max(ns, nt) > max_one_sided_grid) {
+            sample_border(piece, ns, nt, out);
+            continue;
+        }
+        if (std::max(ns, nt) > max_piece_grid && level < max_split_depth) {
+            auto halves = ns >= nt ? split_u(piece) : split_v(piece);
+            stack_.push_back(std::move(halves.first));
+            depth.push_back(level + 1);
+            stack_.push_back(std::move(halves.second));
+            depth.push_back(level + 1);
+            continue;
+        }
+        sample_piece(piece, std::max(ns, 2), std::max(nt, 2), out);
+    }
+}
+
+void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
+                              double height, bool in_plane, LayerSamples& out) {
+    Vec3 point, normal;
+    patch_point_and_normal(piece, s, t, point, normal);
+    double length = norm(normal);
+    normal = length > 1e-14 ? normal / length : unit_normal(piece, s, t);
+    if (face_->reversed) normal = -normal;
+    out.samples.push_back(Sample{position, normal, height, tiny_->body, tiny_->face, in_plane});
+}
+
+int PatchSampler::add_crossing(const BezierPatch& piece, double s0, double t0, double h0,
+                               double s1, double t1, double h1, LayerSamples& out) {
+    // Illinois regula falsi on λ ∈ [0, 1] along the grid edge; h0, h1 differ in sign.
+    double a = 0, b = 1, fa = h0, fb = h1, lambda = 0;
+    if (h0 == 0) {
+        lambda = 0;
+    } else if (h1 == 0) {
+        lambda = 1;
+    } else {
+        int side = 0;
+        for (int k = 0; k < max_root_iterations; ++k) {
+            lambda = (a * fb - b * fa) / (fb - fa);
+            double f = patch_point(piece, s0 + (s1 - s0) * lambda, t0 + (t1 - t0) * lambda).z - z_;
+            if (std::abs(f) < 1e-13 || b - a < 1e-15) break;
+            if ((f < 0) == (fa < 0)) {
+                a = lambda;
+                fa = f;
+                if (side == -1) fb /= 2;
+                side = -1;
+            } else {
+                b = lambda;
+                fb = f;
+                if (side == 1) fa /= 2;
+                side = 1;
+            }
+        }
+    }
+    double s = s0 + (s1 - s0) * lambda, t = t0 + (t1 - t0) * lambda;
+    if (!kept(piece, s, t)) return -2;
+    Vec3 point, normal;
+    patch_point_and_normal(piece, s, t, point, normal);
+    double length = norm(normal);
+    normal = length > 1e-14 ? normal / length : unit_normal(piece, s, t);
+    if (face_->reversed) normal = -normal;
+    out.crossings.push_back(Crossing{point.xy(), normal, tiny_->body, tiny_->face});
+    return static_cast<int>(out.crossings.size()) - 1;
+}
+
+void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerSamples& out) {
+    grid_.evaluate(piece, ns, nt);
+    heights_.resize(static_cast<std::size_t>(ns * nt));
+    auto h = [&](int i, int j) -> double& { return heights_[static_cast<std::size_t>(i * nt + j)]; };
+    auto s_of = [&](int i) { return static_cast<double>(i) / (ns - 1); };
+    auto t_of = [&](int j) { return static_cast<double>(j) / (nt - 1); };
+    for (int i = 0; i < ns; ++i)
+        for (int j = 0; j < nt; ++j) {
+            const Vec3& p = grid_.at(i, j);
+            double height = snap(p.z - z_);
+            h(i, j) = height;
+            if (std::abs(height) <= tau_ && kept(piece, s_of(i), t_of(j)))
+                add_sample(piece, s_of(i), t_of(j), p, height, false, out);
+        }
+    // Crossings on grid edges: +1 side is height >= 0.
+    edge_s_.assign(static_cast<std::size_t>(ns * nt), -1);
+    edge_t_.assign(static_cast<std::size_t>(ns * nt), -1);
+    auto es = [&](int i, int j) -> int& { return edge_s_[static_cast<std::size_t>(i * nt + j)]; };
+    auto et = [&](int i, int j) -> int& { return edge_t_[static_cast<std::size_t>(i * nt + j)]; };
+    for (int i = 0; i < ns; ++i)
+        for (int j = 0; j < nt; ++j) {
+            bool up = h(i, j) >= 0;
+            if (i + 1 < ns && (h(i + 1, j) >= 0) != up)
+                es(i, j) = add_crossing(piece, s_of(i), t_of(j), h(i, j), s_of(i + 1), t_of(j),
+                                        h(i + 1, j), out);
+            if (j + 1 < nt && (h(i, j + 1) >= 0) != up)
+                et(i, j) = add_crossing(piece, s_of(i), t_of(j), h(i, j), s_of(i), t_of(j + 1),
+                                        h(i, j + 1), out);
+        }
+    auto link = [&](int a, int b) {
+        if (a >= 0 && b >= 0) out.links.push_back(CrossingLink{a, b});
+    };
+    for (int i = 0; i + 1 < ns; ++i)
+        for (int j = 0; j + 1 < nt; ++j) {
+            int bottom = es(i, j), top = es(i, j + 1), left = et(i, j), right = et(i + 1, j);
+            int present = (bottom != -1) + (top != -1) + (left != -1) + (right != -1);
+            if (present == 2) {
+                int found[2], k = 0;
+                for (int e : {bottom, right, top, left})
+                    if (e != -1) found[k++] = e;
+                link(found[0], found[1]);
+            } else if (present == 4) {
+                double centre = patch_point(piece, (s_of(i) + s_of(i + 1)) / 2,
+                                            (t_of(j) + t_of(j + 1)) / 2).z - z_;
+                if ((snap(centre) >= 0) == (h(i, j) >= 0)) {
+                    link(bottom, right);
+                    link(left, top);
+                } else {
+                    link(bottom, left);
+                    link(right, top);
+                }
+            }
+        }
+}
+
+void PatchSampler::sample_border(const BezierPatch& piece, int ns, int nt, LayerSamples& out) {
+    auto keep_row = [&](int n_s, int n_t) {
+        grid_.evaluate(piece, n_s, n_t);
+        for (int i = 0; i < n_s; ++i)
+            for (int j = 0; j < n_t; ++j) {
+                const Vec3& p = grid_.at(i, j);
+                double height = snap(p.z - z_);
+                double s = static_cast<double>(i) / (n_s - 1), t = static_cast<double>(j) / (n_t - 1);
+                if (std::abs(height) <= tau_ && kept(piece, s, t))
+                    add_sample(piece, s, t, p, height, false, out);
+            }
+    };
+    keep_row(std::max(ns, 2), 2);
+    keep_row(2, std::max(nt, 2));
+}
+
+void PatchSampler::add_footprint(const BezierPatch& piece, LayerSamples& out) {
+    // The outline at a spacing of 2τ (chord error far below τ/4 for any
+    // curvature radius above 2τ); its points also become in-plane samples.
+    int ns = 0, nt = 0;
+    grid_resolution(piece, 2 * tau_, ns, nt);
+    ns = std::max(ns, 2);
+    nt = std::max(nt, 2);
+    InPlaneFootprint footprint{tiny_->body, {}};
+    auto visit = [&](double s, double t) {
+        if (!kept(piece, s, t)) return;
+        Vec3 p = patch_point(piece, s, t);
+        if (!footprint.outline.empty() && distance(footprint.outline.back(), p.xy()) < 1e-12) return;
+        footprint.outline.push_back(p.xy());
+        add_sample(piece, s, t, p, 0.0, true, out);
+    };
+    for (int i = 0; i < ns - 1; ++i) visit(static_cast<double>(i) / (ns - 1), 0);
+    for (int j = 0; j < nt - 1; ++j) visit(1, static_cast<double>(j) / (nt - 1));
+    for (int i = ns - 1; i > 0; --i) visit(static_cast<double>(i) / (ns - 1), 1);
+    for (int j = nt - 1; j > 0; --j) visit(0, static_cast<double>(j) / (nt - 1));
+    if (footprint.outline.size() >= 3) out.footprints.push_back(std::move(footprint));
+}
+
+}  // namespace lamina

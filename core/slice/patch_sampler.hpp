@@ -1,0 +1,56 @@
+// Sampling of one tiny patch for one slicing plane (ALGORITHM.md step 4).
+// The patch is split (de Casteljau) and pieces whose control net stays more
+// than τ from the plane are dropped, so only the part near the plane is
+// sampled — adaptive for patches nearly parallel to it. Each remaining piece
+// is evaluated on a grid fine enough that neighbouring samples are closer
+// than τ/2; samples within ±τ of the plane are kept, with outward normals.
+// Where the grid's heights change sign along an edge, the crossing is root-
+// found on the patch (the exact intersection, beyond the seed), and crossings
+// of one grid cell are linked (marching squares, saddles by the centre).
+// Pieces lying in the plane give their outline instead. Large pieces wholly
+// on one side of the plane are sampled along their border only.
+// One sampler per thread; scratch buffers are reused.
+#pragma once
+
+#include <vector>
+
+#include "core/model/model.hpp"
+#include "core/nurbs/bezier_patch.hpp"
+#include "core/slice/layer_samples.hpp"
+#include "core/slice/patch_grid.hpp"
+#include "core/slice/patch_index.hpp"
+
+namespace lamina {
+
+class PatchSampler {
+public:
+    // Appends the samples, crossings, links and footprints of `tiny` (of `face`)
+    // for the plane z = z_plane at tolerance τ to `out`.
+    void sample(const TinyPatch& tiny, const Face& face, double z_plane, double tolerance,
+                LayerSamples& out);
+
+private:
+    void sample_piece(const BezierPatch& piece, int ns, int nt, LayerSamples& out);
+    void sample_border(const BezierPatch& piece, int ns, int nt, LayerSamples& out);
+    void add_footprint(const BezierPatch& piece, LayerSamples& out);
+    void add_sample(const BezierPatch& piece, double s, double t, Vec3 position, double height,
+                    bool in_plane, LayerSamples& out);
+    int add_crossing(const BezierPatch& piece, double s0, double t0, double h0, double s1,
+                     double t1, double h1, LayerSamples& out);
+    bool kept(const BezierPatch& piece, double s, double t) const;
+
+    const Face* face_ = nullptr;
+    const TinyPatch* tiny_ = nullptr;
+    double z_ = 0;
+    double tau_ = 0;
+    PatchGrid grid_;
+    std::vector<double> heights_;
+    std::vector<int> edge_s_, edge_t_;
+    std::vector<BezierPatch> stack_;
+};
+
+// Grid points needed along s and t so that neighbouring grid points are at
+// most `spacing` apart (a bound from the control net's differences and weights).
+void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt);
+
+}  // namespace lamina

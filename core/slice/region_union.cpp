@@ -1,0 +1,98 @@
+// Clipper union and PolyTree → Region conversion.
+#include "core/slice/region_union.hpp"
+
+#include <cmath>
+#include <polyclipping/clipper.hpp>
+
+#include "core/slice/contour_chains.hpp"
+
+namespace lamina {
+namespace {
+
+constexpr double scale = 1e9;        // integer units per mm
+constexpr double min_area_mm2 = 1e-14;  // results with less area are no region
+
+ClipperLib::Path to_path(const Ring& ring, bool make_ccw) {
+    ClipperLib::Path path;
+    path.reserve(ring.size());
+    for (const Vec2& p : ring)
+        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * scale)),
+                          static_cast<ClipperLib::cInt>(std::llround(p.y * scale)));
+    if (make_ccw && !ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
+    return path;
+}
+
+Ring to_ring(const ClipperLib::Path& path) {
+    Ring ring;
+    ring.reserve(path.size());
+    for (const auto& p : path)
+        ring.push_back({static_cast<double>(p.X) / scale, static_cast<double>(p.Y) / scale});
+    return ring;
+}
+
+void collect(const ClipperLib::PolyNode& node, std::vector<Region>& out) {
+    for (const ClipperLib::PolyNode* outer : node.Childs) {
+        Region region;
+        region.outer = to_ring(outer->Contour);
+        if (std::abs(signed_area(region.outer)) >= min_area_mm2) {
+            for (const ClipperLib::PolyNode* hole : outer->Childs) {
+                Ring ring = to_ring(hole->Contour);
+                if (std::abs(signed_area(ring)) >= min_area_mm2) region.holes.push_back(std::move(ring));
+            }
+            out.push_back(std::move(region));
+        }
+        for (const ClipperLib::PolyNode* hole : outer->Childs) collect(*hole, out);
+    }
+}
+
+}  // namespace
+
+int winding_number(const Ring& ring, Vec2 p) {
+    int winding = 0;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        Vec2 a = ring[i], b = ring[(i + 1) % n];
+        if (a.y <= p.y) {
+            if (b.y > p.y && cross(b - a, p - a) > 0) ++winding;
+        } else if (b.y <= p.y && cross(b - a, p - a) < 0) {
+            --winding;
+        }
+    }
+    return winding;
+}
+
+std::vector<Region> union_regions(const std::vector<Ring>& loops,
+                                  const std::vector<Ring>& planar_outlines) {
+    ClipperLib::Paths subject;
+    for (const Ring& ring : loops)
+        if (ring.size() >= 3) subject.push_back(to_path(ring, false));
+    ClipperLib::Paths planar;
+    for (const Ring& ring : planar_outlines)
+        if (ring.size() >= 3) planar.push_back(to_path(ring, true));
+    ClipperLib::Clipper clipper;
+    clipper.AddPaths(subject, ClipperLib::ptSubject, true);
+    clipper.AddPaths(planar, ClipperLib::ptClip, true);
+    ClipperLib::PolyTree tree;
+    clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    std::vector<Region> regions;
+    collect(tree, regions);
+    if (!planar.empty()) {
+        // Planar where the union of the in-plane outlines overlaps the region.
+        ClipperLib::Paths planar_union;
+        ClipperLib::SimplifyPolygons(planar, planar_union, ClipperLib::pftNonZero);
+        for (Region& region : regions) {
+            for (const auto& path : planar_union) {
+                if (!ClipperLib::Orientation(path) || path.empty()) continue;
+                // A vertex of the planar union lies on or inside exactly one region.
+                ClipperLib::IntPoint ip(path.front().X, path.front().Y);
+                int inside = ClipperLib::PointInPolygon(ip, to_path(region.outer, false));
+                if (inside != 0) {
+                    region.planar = true;
+                    break;
+                }
+            }
+        }
+    }
+    return regions;
+}
+
+}  // namespace lamina

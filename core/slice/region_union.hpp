@@ -1,0 +1,23 @@
+// The layer's regions (ALGORITHM.md step 13): the union of every body's
+// oriented closed loops and in-plane outlines under the non-zero rule, with
+// Clipper on integer coordinates (1e9 per mm, so loops a few µm apart stay
+// apart). Overlapping and touching bodies merge; a clockwise loop (a void)
+// becomes a hole; results without area are dropped. A region is planar when
+// an in-plane outline lies inside it.
+#pragma once
+
+#include <vector>
+
+#include "core/slice/layer.hpp"
+
+namespace lamina {
+
+// loops: oriented (counter-clockwise outer, clockwise holes), each body's
+// loops together; planar_outlines: any orientation (made counter-clockwise).
+std::vector<Region> union_regions(const std::vector<Ring>& loops,
+                                  const std::vector<Ring>& planar_outlines);
+
+// Winding number of `ring` around p (non-zero: inside).
+int winding_number(const Ring& ring, Vec2 p);
+
+}  // namespace lamina

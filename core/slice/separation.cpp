@@ -1,0 +1,49 @@
+// Connected components of STRONG cells with a stack-based fill.
+#include "core/slice/separation.hpp"
+
+namespace lamina {
+
+std::vector<CellComponent> separate_components(CellGrid& grid) {
+    std::vector<CellComponent> components;
+    auto& cells = grid.cells();
+    for (Cell& cell : cells) cell.component = -1;
+    std::vector<int> stack;
+    for (std::size_t seed = 0; seed < cells.size(); ++seed) {
+        if (cells[seed].state != CellState::strong || cells[seed].component >= 0) continue;
+        int id = static_cast<int>(components.size());
+        components.emplace_back();
+        CellComponent& component = components.back();
+        cells[seed].component = id;
+        stack.assign(1, static_cast<int>(seed));
+        while (!stack.empty()) {
+            int index = stack.back();
+            stack.pop_back();
+            component.cells.push_back(index);
+            Cell& cell = cells[static_cast<std::size_t>(index)];
+            component.has_crossing |= cell.crossing;
+            component.in_plane |= cell.in_plane;
+            int ix = cell.ix, iy = cell.iy;
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy) {
+                    if (dx == 0 && dy == 0) continue;
+                    int j = grid.index_of(ix + dx, iy + dy);
+                    if (j < 0) continue;
+                    Cell& next = cells[static_cast<std::size_t>(j)];
+                    if (next.state == CellState::strong) {
+                        if (next.component < 0) {
+                            next.component = id;
+                            stack.push_back(j);
+                        }
+                    } else if (next.state == CellState::weak_above) {
+                        component.weak_above_nearby = true;
+                    } else if (next.state == CellState::weak_below) {
+                        component.weak_below_nearby = true;
+                    }
+                }
+        }
+        component.kind = classify_contact(component.weak_above_nearby, component.weak_below_nearby);
+    }
+    return components;
+}
+
+}  // namespace lamina

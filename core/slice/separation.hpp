@@ -1,0 +1,26 @@
+// Separation (ALGORITHM.md step 8): the STRONG cells fall into connected
+// components under the 3 × 3 mask (8-neighbours); each component also
+// examines the WEAK cells around it, which tells a crossing from a touch
+// (touch_classification.hpp). Cost: the number of STRONG cells.
+#pragma once
+
+#include <vector>
+
+#include "core/slice/cell_grid.hpp"
+#include "core/slice/touch_classification.hpp"
+
+namespace lamina {
+
+struct CellComponent {
+    std::vector<int> cells;  // indices into grid.cells()
+    bool weak_above_nearby = false;
+    bool weak_below_nearby = false;
+    bool has_crossing = false;  // a cell holds an exact crossing of a real contour
+    bool in_plane = false;      // a cell holds a sample of a patch lying in the plane
+    ContactKind kind = ContactKind::perpendicular;
+};
+
+// Labels cell.component and returns the components in order of discovery.
+std::vector<CellComponent> separate_components(CellGrid& grid);
+
+}  // namespace lamina
