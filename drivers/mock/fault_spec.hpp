@@ -18,7 +18,8 @@ namespace lamina {
 struct FaultSpec {
     std::uint64_t seed = 1;
     // Probabilities per received byte (host → printer). At most one of these
-    // hits any one line, so Marlin's XOR checksum always detects it.
+    // hits any one line, and never its first byte, so Marlin's line checks
+    // always detect it.
     double rx_flip = 0;    // flip one bit (never into or out of CR/LF)
     double rx_drop = 0;    // lose the byte
     double rx_insert = 0;  // add a random printable byte after it

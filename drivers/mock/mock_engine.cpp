@@ -198,7 +198,10 @@ void MockEngine::land_byte(char c, double when) {
         return;
     }
     if (wire_line_.size() < 128) wire_line_.push_back(c);
-    if (!wire_line_faulted_) {
+    // Never the first byte: a line whose leading N is lost or changed is an
+    // unnumbered command to Marlin, executed unchecked — no host could
+    // recover that, so the oracle would be wrong rather than the link.
+    if (!wire_line_faulted_ && wire_line_.size() > 1) {
         if (rx_dice_.chance(faults_.rx_drop)) {
             note_wire_fault("rx_drop");
             return;
