@@ -135,12 +135,14 @@ void MockEngine::read_more() {
 void MockEngine::tick() {
     if (stopped_) return;
     const double now = real_now();
+    event_time_ = now;
     if (boot_at_ >= 0 && now >= boot_at_) {
         boot_at_ = -1;
         firmware_.power_on(sim(now));
     }
     land_bytes(now);
     if (stopped_) return;
+    event_time_ = now;
     firmware_.run(sim(now));
     if (stopped_) return;
     flush_replies(now);
@@ -152,10 +154,7 @@ void MockEngine::schedule() {
     constexpr double never = std::numeric_limits<double>::infinity();
     double wake = never;
     if (boot_at_ >= 0) wake = boot_at_;
-    if (!wire_in_.empty()) {
-        const Chunk& next = wire_in_.front();
-        wake = std::min(wake, std::max(last_landing_, next.arrival) + byte_time_);
-    }
+    if (!wire_in_.empty()) wake = std::min(wake, next_line_end_landing());
     if (!replies_.empty()) wake = std::min(wake, replies_.front().due);
     const double firmware_wake = firmware_.next_wake();
     if (std::isfinite(firmware_wake)) wake = std::min(wake, firmware_wake / options_.speed_factor);
@@ -164,6 +163,21 @@ void MockEngine::schedule() {
     timer_.async_wait([self = shared_from_this()](asio::error_code ec) {
         if (!ec) self->tick();
     });
+}
+
+// Waking for every byte would cost more than the byte takes at 250000 baud.
+// Bytes are landed with their exact times whenever the engine wakes; it only
+// has to wake when a line is complete (or after a bounded run of bytes).
+double MockEngine::next_line_end_landing() const {
+    double t = last_landing_;
+    std::size_t scanned = 0;
+    for (const Chunk& chunk : wire_in_) {
+        for (std::size_t i = chunk.offset; i < chunk.bytes.size(); ++i) {
+            t = std::max(t, chunk.arrival) + byte_time_;
+            if (is_line_end(chunk.bytes[i]) || ++scanned >= 256) return t;
+        }
+    }
+    return t;
 }
 
 void MockEngine::land_bytes(double now) {
@@ -179,6 +193,7 @@ void MockEngine::land_bytes(double now) {
 }
 
 void MockEngine::land_byte(char c, double when) {
+    event_time_ = when;
     const double t = sim(when);
     auto deliver = [&](char byte) {
         firmware_.run(t);
@@ -233,8 +248,8 @@ void MockEngine::queue_reply(const std::string& line) {
         c = flipped(c, tx_dice_);
         flipped_any = true;
     }
-    if (flipped_any) append_log(MockLogEntry{std::nullopt, "", sim(real_now()), "tx_flip", firmware_.last_line_number()});
-    const double start = std::max(real_now() + latency_, reply_clock_);
+    if (flipped_any) append_log(MockLogEntry{std::nullopt, "", sim(event_time_), "tx_flip", firmware_.last_line_number()});
+    const double start = std::max(event_time_ + latency_, reply_clock_);
     reply_clock_ = start + static_cast<double>(bytes.size()) * byte_time_;
     replies_.push_back(Outgoing{reply_clock_, std::move(bytes)});
 }

@@ -57,6 +57,7 @@ private:
     void read_more();
     void tick();
     void schedule();
+    double next_line_end_landing() const;
     void land_bytes(double now);
     void land_byte(char c, double when);
     void note_wire_fault(const char* name);
@@ -82,6 +83,7 @@ private:
     bool stopped_ = false;
     bool host_connected_ = false;
     double boot_at_ = -1;
+    double event_time_ = 0;  // real time of what the firmware is reacting to (replies leave from here)
     std::array<char, 4096> read_buffer_{};
     std::deque<Chunk> wire_in_;
     double last_landing_ = 0;
