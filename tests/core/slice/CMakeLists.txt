@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_core_slice LABEL core DEPS lamina_core_slice lamina_core_nurbs)
