@@ -11,8 +11,7 @@ endif()
 lamina_add_library(lamina_cad_import DEPS lamina_core_base lamina_core_nurbs)
 target_include_directories(lamina_cad_import SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(lamina_cad_import PRIVATE
-  TKSTEP TKIGES TKXSBase TKShHealing TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKG2d
+  TKSTEP TKSTEPBase TKIGES TKXSBase TKShHealing TKTopAlgo TKGeomAlgo TKBRep TKGeomBase TKG3d TKG2d
   TKMath TKernel)
 target_compile_definitions(lamina_cad_import PUBLIC LAMINA_HAVE_CAD_IMPORT=1)
-set(LAMINA_CAD_IMPORT_INCLUDE ${OpenCASCADE_INCLUDE_DIR} PARENT_SCOPE)
 target_link_libraries(lamina_cad_import PUBLIC lamina_core_import)

@@ -12,6 +12,8 @@
 #include <GProp_GProps.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -31,6 +33,7 @@
 #include "core/error.hpp"
 #include "core/import/trimmed_volume.hpp"
 #include "daemon/cad_import/face_conversion.hpp"
+#include "daemon/cad_import/step_face_senses.hpp"
 
 namespace lamina {
 namespace {
@@ -42,7 +45,24 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-TopoDS_Shape read_shape(const std::string& path) {
+struct ReadShape {
+    std::unique_ptr<XSControl_Reader> reader;
+    TopoDS_Shape shape;
+    bool is_step = false;
+};
+
+// OpenCASCADE reports progress and parse errors on stdout; Lamina reports
+// what matters itself, in one clear line, so the kernel's printers are muted.
+void silence_open_cascade() {
+    static const bool silenced = [] {
+        Message::DefaultMessenger()->ChangePrinters().Clear();
+        return true;
+    }();
+    (void)silenced;
+}
+
+ReadShape read_shape(const std::string& path) {
+    silence_open_cascade();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError("cannot read '" + path + "': no such file");
@@ -60,7 +80,19 @@ TopoDS_Shape read_shape(const std::string& path) {
         throw InputError("'" + path + "': the file holds no shape that can be transferred");
     TopoDS_Shape shape = reader->OneShape();
     if (shape.IsNull()) throw InputError("'" + path + "': the file holds no shape");
-    return shape;
+    const bool is_step = ext == ".step" || ext == ".stp";
+    return {std::move(reader), shape, is_step};
+}
+
+// The face taken to the other side of its loops: the whole domain with the
+// old loops as holes (trim loops follow the even-odd rule), and the normal
+// turned back to the one the file gave.
+void trim_to_other_side(Face& face) {
+    const NurbsSurface& s = face.surface;
+    TrimLoop domain{{s.u_min(), s.v_min()}, {s.u_max(), s.v_min()}, {s.u_max(), s.v_max()}, {s.u_min(), s.v_max()}};
+    for (TrimLoop& loop : face.trim) std::reverse(loop.begin(), loop.end());
+    face.trim.insert(face.trim.begin(), std::move(domain));
+    face.reversed = !face.reversed;
 }
 
 int count(const TopoDS_Shape& shape, TopAbs_ShapeEnum kind) {
@@ -123,7 +155,8 @@ CadImport import_cad_file(const std::string& path, const CadImportOptions& optio
         throw InputError("'" + path + "': not a STEP or IGES file (.step .stp .iges .igs)");
     CadImport result;
     try {
-        const TopoDS_Shape shape = read_shape(path);
+        const ReadShape read = read_shape(path);
+        const TopoDS_Shape& shape = read.shape;
         std::vector<TopoDS_Shape> bodies;
         for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) bodies.push_back(e.Current());
         if (bodies.empty()) {
@@ -145,10 +178,37 @@ CadImport import_cad_file(const std::string& path, const CadImportOptions& optio
             Body body;
             body.name = name;
             int face_index = 0;
+            std::vector<TopoDS_Face> occt_faces;
+            std::vector<int> against_file;  // faces OpenCASCADE turned against the file's sense
+            int with_sense = 0;
             for (TopExp_Explorer f(bodies[b], TopAbs_FACE); f.More(); f.Next(), ++face_index) {
+                const TopoDS_Face occt_face = TopoDS::Face(f.Current());
                 const std::string where = "'" + path + "' body '" + name + "' face " + std::to_string(face_index);
-                body.faces.push_back(cad::convert_face(TopoDS::Face(f.Current()),
-                                                       options.trim_chord_error_mm, where));
+                body.faces.push_back(cad::convert_face(occt_face, options.trim_chord_error_mm, where));
+                occt_faces.push_back(occt_face);
+                if (!read.is_step) continue;
+                if (const auto same_sense = cad::step_same_sense(*read.reader, occt_face)) {
+                    ++with_sense;
+                    if (*same_sense != (occt_face.Orientation() == TopAbs_FORWARD))
+                        against_file.push_back(face_index);
+                }
+            }
+            // A whole shell turned over is OpenCASCADE orienting the solid;
+            // single faces turned against their neighbours are a wrong trim.
+            if (!against_file.empty() && static_cast<int>(against_file.size()) < with_sense) {
+                for (int index : against_file) {
+                    Face& face = body.faces[static_cast<std::size_t>(index)];
+                    if (face.trim.empty()) continue;
+                    face = cad::convert_face(occt_faces[static_cast<std::size_t>(index)],
+                                             options.trim_chord_error_mm,
+                                             "body '" + name + "' face " + std::to_string(index),
+                                             cad::SurfaceExtent::whole_surface);
+                    trim_to_other_side(face);
+                    result.warnings.push_back(
+                        "body '" + name + "' face " + std::to_string(index) +
+                        ": OpenCASCADE turned it against the file's face sense and trimmed it on the "
+                        "wrong side of its loops; Lamina follows the file");
+                }
             }
             ImportedSolidReport report;
             report.name = name;
@@ -171,7 +231,7 @@ CadImport import_cad_file(const std::string& path, const CadImportOptions& optio
                     "body '" + name + "': its trimmed faces bound " +
                     std::to_string(report.lamina_volume_mm3) + " mm³ but the solid is " +
                     std::to_string(report.occt_volume_mm3) +
-                    " mm³: a face looks trimmed on the wrong side");
+                    " mm³ by OpenCASCADE's count: a face looks trimmed on the wrong side");
             result.solids.push_back(report);
             result.model.bodies.push_back(std::move(body));
         }

@@ -21,6 +21,7 @@
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <Geom_Surface.hxx>
 #include <ShapeAnalysis_Surface.hxx>
+#include <Precision.hxx>
 #include <Standard_Failure.hxx>
 #include <TColStd_Array1OfInteger.hxx>
 #include <TColStd_Array1OfReal.hxx>
@@ -201,11 +202,20 @@ private:
 
 }  // namespace
 
-Face convert_face(const TopoDS_Face& face, double chord, const std::string& where) {
+Face convert_face(const TopoDS_Face& face, double chord, const std::string& where,
+                  SurfaceExtent extent) {
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
     Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
     if (surface.IsNull()) throw InputError(where + ": the face has no surface");
+    if (extent == SurfaceExtent::whole_surface) {
+        double su0, su1, sv0, sv1;
+        surface->Bounds(su0, su1, sv0, sv1);
+        if (surface->IsUPeriodic()) u1 = u0 + surface->UPeriod();
+        else if (!Precision::IsInfinite(su0) && !Precision::IsInfinite(su1)) u0 = su0, u1 = su1;
+        if (surface->IsVPeriodic()) v1 = v0 + surface->VPeriod();
+        else if (!Precision::IsInfinite(sv0) && !Precision::IsInfinite(sv1)) v0 = sv0, v1 = sv1;
+    }
     Handle(Geom_BSplineSurface) bspline = to_bspline(surface, u0, u1, v0, v1, chord, where);
     const ParameterMap parameters(surface, bspline, u0, u1, v0, v1);
 

@@ -12,7 +12,15 @@
 
 namespace lamina::cad {
 
+// How much of the underlying surface the converted face keeps.
+enum class SurfaceExtent {
+    face_box,       // the (u, v) box of the face's loops: the least surface to sample
+    whole_surface,  // a full period of every closed direction (so the face can be
+                    // trimmed to the other side of its loops), the face box elsewhere
+};
+
 // Throws InputError naming `where` when the surface cannot be converted.
-Face convert_face(const TopoDS_Face& face, double trim_chord_error_mm, const std::string& where);
+Face convert_face(const TopoDS_Face& face, double trim_chord_error_mm, const std::string& where,
+                  SurfaceExtent extent = SurfaceExtent::face_box);
 
 }  // namespace lamina::cad

@@ -144,10 +144,13 @@ TEST(CadImport, FusedSpheresAreCheckedAgainstTheirTrueVolume) {
     const bool lamina_right = std::abs(solid.lamina_volume_mm3 - exact) < 0.02 * exact;
     bool warned = false;
     for (const auto& w : imported.warnings) warned |= w.find("wrong side") != std::string::npos;
-    // Whatever OpenCASCADE's round trip did, Lamina either sees the true solid
-    // or says that a face is trimmed on the wrong side: never silently half.
-    EXPECT_TRUE(lamina_right || warned) << "lamina " << solid.lamina_volume_mm3 << " exact " << exact;
-    if (std::abs(solid.occt_volume_mm3 - exact) < 0.01 * exact) EXPECT_TRUE(lamina_right);
+    // Whatever OpenCASCADE's round trip did, Lamina sees the true solid.
+    EXPECT_TRUE(lamina_right) << "lamina " << solid.lamina_volume_mm3 << " exact " << exact;
+    if (std::abs(solid.occt_volume_mm3 - exact) > 0.01 * exact) {
+        // OpenCASCADE 7.6 brings this solid back half-trimmed (12,043 mm³):
+        // Lamina must say so, not print it silently.
+        EXPECT_TRUE(warned) << "OpenCASCADE: " << solid.occt_volume_mm3 << " mm³, and no warning";
+    }
 }
 
 TEST(CadImport, TruncatedStepIsRefusedWithTheFileNamed) {
