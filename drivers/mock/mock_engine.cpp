@@ -4,6 +4,7 @@
 #include "drivers/mock/mock_engine.hpp"
 
 #include <poll.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -85,8 +86,17 @@ void MockEngine::stop() {
 }
 
 void MockEngine::vanish() {
-    // Called from inside the firmware model: close now, so the host sees the
-    // hang-up; the rest of this tick finds stopped_ set.
+    // Called from inside the firmware model. Replies due before this moment
+    // were on the wire already: write them, then close, so the host sees
+    // the hang-up; the rest of this tick finds stopped_ set.
+    std::string due = write_pending_;
+    while (!replies_.empty() && replies_.front().due <= event_time_) {
+        due += replies_.front().bytes;
+        replies_.pop_front();
+    }
+    if (!due.empty()) {
+        [[maybe_unused]] ssize_t written = ::write(master_.native_handle(), due.data(), due.size());
+    }
     stop();
 }
 
