@@ -36,8 +36,8 @@ void basis_functions_into(const std::vector<double>& knots, int degree, int span
     }
 }
 
-void basis_with_first_derivatives(const std::vector<double>& knots, int degree, int span,
-                                  double t, double* values, double* derivatives) {
+void basis_with_first_derivatives(const std::vector<double>& knots, int degree, int span, double t,
+                                  double* values, double* derivatives) {
     basis_functions_into(knots, degree, span, t, values);
     if (derivatives == nullptr) return;
     // N'_{i,p} = p/(u_{i+p} - u_i) N_{i,p-1} - p/(u_{i+p+1} - u_{i+1}) N_{i+1,p-1};
@@ -111,15 +111,15 @@ std::vector<std::vector<double>> basis_derivatives(const std::vector<double>& kn
                 const auto uj = static_cast<std::size_t>(j);
                 const auto index = static_cast<std::size_t>(rk + j);
                 const double denominator = ndu[upk + 1][index];
-                a[s2][uj] =
-                    denominator == 0.0 ? 0.0 : (a[s1][uj] - a[s1][uj - 1]) / denominator;
+                a[s2][uj] = denominator == 0.0 ? 0.0 : (a[s1][uj] - a[s1][uj - 1]) / denominator;
                 d += a[s2][uj] * ndu[index][upk];
             }
             if (r <= pk) {
                 const auto ur = static_cast<std::size_t>(r);
                 const double denominator = ndu[upk + 1][ur];
                 a[s2][static_cast<std::size_t>(k)] =
-                    denominator == 0.0 ? 0.0 : -a[s1][static_cast<std::size_t>(k - 1)] / denominator;
+                    denominator == 0.0 ? 0.0
+                                       : -a[s1][static_cast<std::size_t>(k - 1)] / denominator;
                 d += a[s2][static_cast<std::size_t>(k)] * ndu[ur][upk];
             }
             ders[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)] = d;

@@ -22,7 +22,7 @@ std::vector<std::vector<double>> basis_derivatives(const std::vector<double>& kn
 // numbers; `derivatives` (if not null) the first derivatives of the same functions.
 void basis_functions_into(const std::vector<double>& knots, int degree, int span, double t,
                           double* values);
-void basis_with_first_derivatives(const std::vector<double>& knots, int degree, int span,
-                                  double t, double* values, double* derivatives);
+void basis_with_first_derivatives(const std::vector<double>& knots, int degree, int span, double t,
+                                  double* values, double* derivatives);
 
 }  // namespace lamina

@@ -44,7 +44,8 @@ std::vector<BezierPatch> decompose_to_bezier(const NurbsSurface& surface) {
             const int row0 = static_cast<int>(a) * p;
             const int col0 = static_cast<int>(b) * q;
             for (int i = 0; i <= p; ++i) {
-                for (int j = 0; j <= q; ++j) patch.control_points.push_back(grid.at(row0 + i, col0 + j));
+                for (int j = 0; j <= q; ++j)
+                    patch.control_points.push_back(grid.at(row0 + i, col0 + j));
             }
             patches.push_back(std::move(patch));
         }

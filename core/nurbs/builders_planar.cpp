@@ -10,7 +10,9 @@
 namespace lamina {
 namespace {
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // A flat rectangle corner, corner + a, corner + b, corner + a + b as a degree
 // 1 × 1 face whose Su × Sv points along `outward` (a and b are swapped if not).
@@ -44,8 +46,7 @@ void add_block_sides(std::vector<Face>& faces, Vec3 min, Vec3 max, bool with_bot
 
 void require_size(Vec3 size, const std::string& builder, const std::string& field) {
     if (!(finite(size) && size.x > 0 && size.y > 0 && size.z > 0)) {
-        throw InputError(builder + ": every component of " + field +
-                         " must be a positive number");
+        throw InputError(builder + ": every component of " + field + " must be a positive number");
     }
 }
 
@@ -82,12 +83,12 @@ Body make_stepped_block(Vec3 base_min, Vec3 base_size, Vec3 top_size, std::strin
     const double front = top_min.y - base_min.y;
     const double back = base_max.y - top_max.y;
     const double middle = top_size.y;
-    body.faces.push_back(rectangle({base_min.x, base_min.y, step_z}, {base_size.x, 0, 0},
-                                   {0, front, 0}, up));
-    body.faces.push_back(rectangle({base_min.x, top_max.y, step_z}, {base_size.x, 0, 0},
-                                   {0, back, 0}, up));
-    body.faces.push_back(rectangle({base_min.x, top_min.y, step_z},
-                                   {top_min.x - base_min.x, 0, 0}, {0, middle, 0}, up));
+    body.faces.push_back(
+        rectangle({base_min.x, base_min.y, step_z}, {base_size.x, 0, 0}, {0, front, 0}, up));
+    body.faces.push_back(
+        rectangle({base_min.x, top_max.y, step_z}, {base_size.x, 0, 0}, {0, back, 0}, up));
+    body.faces.push_back(rectangle({base_min.x, top_min.y, step_z}, {top_min.x - base_min.x, 0, 0},
+                                   {0, middle, 0}, up));
     body.faces.push_back(rectangle({top_max.x, top_min.y, step_z}, {base_max.x - top_max.x, 0, 0},
                                    {0, middle, 0}, up));
     add_block_sides(body.faces, top_min, top_max, false, true);

@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kCornerWeight = 0.70710678118654752440;
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 void require_positive(double value, const std::string& builder, const std::string& field) {
     if (!(std::isfinite(value) && value > 0)) {

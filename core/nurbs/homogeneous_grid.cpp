@@ -42,8 +42,13 @@ std::vector<Vec4> insert_into_curve(const std::vector<double>& knots, int degree
 }  // namespace
 
 HomogeneousGrid to_homogeneous(const NurbsSurface& surface) {
-    HomogeneousGrid grid{surface.degree_u, surface.degree_v, surface.knots_u, surface.knots_v,
-                         surface.rows,     surface.cols,     {}};
+    HomogeneousGrid grid{surface.degree_u,
+                         surface.degree_v,
+                         surface.knots_u,
+                         surface.knots_v,
+                         surface.rows,
+                         surface.cols,
+                         {}};
     grid.points.reserve(surface.control_points.size());
     for (const WeightedPoint& cp : surface.control_points) grid.points.push_back(cp.homogeneous());
     return grid;

@@ -54,28 +54,30 @@ void validate_knot_vector(const std::vector<double>& knots, int degree, int cont
     const auto p = static_cast<std::size_t>(degree);
     for (std::size_t i = 1; i <= p; ++i) {
         if (knots[i] != knots[0]) {
-            fail(at(what, i), "is " + format_number(knots[i]) + " but a clamped knot vector repeats " +
-                                  "its first knot " + std::to_string(degree + 1) + " times");
+            fail(at(what, i), "is " + format_number(knots[i]) +
+                                  " but a clamped knot vector repeats " + "its first knot " +
+                                  std::to_string(degree + 1) + " times");
         }
         const std::size_t j = knots.size() - 1 - i;
         if (knots[j] != knots.back()) {
-            fail(at(what, j), "is " + format_number(knots[j]) + " but a clamped knot vector repeats " +
-                                  "its last knot " + std::to_string(degree + 1) + " times");
+            fail(at(what, j), "is " + format_number(knots[j]) +
+                                  " but a clamped knot vector repeats " + "its last knot " +
+                                  std::to_string(degree + 1) + " times");
         }
     }
     if (!(knots.back() > knots.front())) {
-        fail(what, "the domain [" + format_number(knots.front()) + ", " + format_number(knots.back()) +
-                       "] is empty");
+        fail(what, "the domain [" + format_number(knots.front()) + ", " +
+                       format_number(knots.back()) + "] is empty");
     }
     const std::size_t after_start = p + 1;
     const std::size_t before_end = knots.size() - p - 2;
     if (after_start < knots.size() - p - 1 && knots[after_start] == knots.front()) {
-        fail(at(what, after_start), "repeats the first knot more than " + std::to_string(degree + 1) +
-                                        " times");
+        fail(at(what, after_start),
+             "repeats the first knot more than " + std::to_string(degree + 1) + " times");
     }
     if (before_end > p && knots[before_end] == knots.back()) {
-        fail(at(what, before_end), "repeats the last knot more than " + std::to_string(degree + 1) +
-                                       " times");
+        fail(at(what, before_end),
+             "repeats the last knot more than " + std::to_string(degree + 1) + " times");
     }
     std::size_t run_start = p + 1;
     for (std::size_t i = p + 1; i < knots.size() - p - 1; ++i) {

@@ -47,7 +47,9 @@ double flatness_deviation(const BezierPatch& patch) {
                     const int j = l - dj;
                     if (i < 0 || i > p || j < 0 || j > q) continue;
                     const Vec4& a = patch.cp(i, j);
-                    const Vec3 offset = Vec3{a.x, a.y, a.z} - corner[static_cast<std::size_t>(di)][static_cast<std::size_t>(dj)] * a.w;
+                    const Vec3 offset =
+                        Vec3{a.x, a.y, a.z} -
+                        corner[static_cast<std::size_t>(di)][static_cast<std::size_t>(dj)] * a.w;
                     c = c + offset * (factor(p, k, di) * factor(q, l, dj));
                 }
             }

@@ -13,15 +13,20 @@
 
 namespace lamina::detail {
 
-// Su × Sv counts as vanishing when it is this small relative to the larger
-// squared tangent length (a pole evaluates to |Su| ≈ 1e-16 |Sv|).
-inline constexpr double kDegenerateCrossRatio = 1e-10;
+// A point counts as degenerate when one tangent is this small relative to the
+// other (a pole row evaluates to |Su| ≈ 1e-16 |Sv|: rounding noise, no
+// direction) or the tangents are this close to parallel. Just above the
+// threshold the rounding noise turns the normal by at most ~1e-7 rad.
+inline constexpr double kDegenerateRatio = 1e-9;
 
 inline bool regular_normal(const SurfacePoint& p, Vec3& normal) {
+    const double a = norm(p.du);
+    const double b = norm(p.dv);
     const Vec3 n = cross(p.du, p.dv);
     const double length = norm(n);
-    const double scale = std::max(dot(p.du, p.du), dot(p.dv, p.dv));
-    if (!std::isfinite(length) || !(length > kDegenerateCrossRatio * scale)) return false;
+    if (!std::isfinite(length) || !std::isfinite(a) || !std::isfinite(b)) return false;
+    if (!(std::min(a, b) > kDegenerateRatio * std::max(a, b))) return false;
+    if (!(length > kDegenerateRatio * a * b)) return false;
     normal = n / length;
     return true;
 }

@@ -32,7 +32,9 @@ void require(bool condition, const std::string& message) {
     if (!condition) throw InputError(message);
 }
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 Vec3 unit_axis(Vec3 direction, const std::string& what) {
     const double length = norm(direction);

@@ -28,8 +28,7 @@ struct RationalProfile {
 // Su × Sv points to the right of the profile's direction of travel in the
 // (radius, height) plane: a profile running up the axis at positive radius
 // faces away from the axis, one running outwards from the axis faces down it.
-NurbsSurface make_revolution(const RationalProfile& profile, Vec3 axis_origin,
-                             Vec3 axis_direction);
+NurbsSurface make_revolution(const RationalProfile& profile, Vec3 axis_origin, Vec3 axis_direction);
 
 // The unit vector perpendicular to `axis_direction` where every revolution
 // about it starts: the world axis least aligned with it (x before y before z

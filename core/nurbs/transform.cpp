@@ -10,7 +10,9 @@
 namespace lamina {
 namespace {
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 template <typename Map>
 Body mapped(Body body, Map&& map) {
@@ -70,7 +72,8 @@ Body rotated(Body body, Vec3 axis, double angle_radians, Vec3 about) {
 
 Body scaled(Body body, double factor, Vec3 about) {
     check_scale(factor, about);
-    return mapped(std::move(body), [factor, about](Vec3 p) { return about + (p - about) * factor; });
+    return mapped(std::move(body),
+                  [factor, about](Vec3 p) { return about + (p - about) * factor; });
 }
 
 Model translated(Model model, Vec3 offset) {

@@ -28,7 +28,8 @@ BezierPatch span_patch(const NurbsSurface& s, int k, int l) {
     patch.degree_v = s.degree_v;
     for (int i = 0; i <= s.degree_u; ++i) {
         for (int j = 0; j <= s.degree_v; ++j) {
-            patch.control_points.push_back(s.cp(k * s.degree_u + i, l * s.degree_v + j).homogeneous());
+            patch.control_points.push_back(
+                s.cp(k * s.degree_u + i, l * s.degree_v + j).homogeneous());
         }
     }
     return patch;
@@ -40,8 +41,8 @@ TEST(BezierEval, BilinearPatchIsTheBilinearInterpolation) {
     const SurfacePoint p = evaluate(patch, 0.25, 0.5);
     // (1-s)(1-t)P00 + (1-s)t P01 + s(1-t) P10 + s t P11 at s = ¼, t = ½.
     expect_near(p.point, {0.5, 0.5, 0.5}, 1e-15);
-    expect_near(p.du, {2, 0, 2}, 1e-15);       // (1-t)(P10-P00) + t(P11-P01)
-    expect_near(p.dv, {0, 1, 0.5}, 1e-15);     // (1-s)(P01-P00) + s(P11-P10)
+    expect_near(p.du, {2, 0, 2}, 1e-15);    // (1-t)(P10-P00) + t(P11-P01)
+    expect_near(p.dv, {0, 1, 0.5}, 1e-15);  // (1-s)(P01-P00) + s(P11-P10)
 }
 
 TEST(BezierEval, RationalQuarterCircleMidpointByHand) {
@@ -83,16 +84,18 @@ TEST(BezierEval, DerivativesMatchFiniteDifferences) {
     patch.degree_u = 3;
     patch.degree_v = 2;
     for (int k = 0; k < 12; ++k) {
-        patch.control_points.push_back(
-            Vec4::from_point({random.unit(), random.unit(), random.unit()}, random.uniform(0.3, 3)));
+        patch.control_points.push_back(Vec4::from_point(
+            {random.unit(), random.unit(), random.unit()}, random.uniform(0.3, 3)));
     }
     const double h = 1e-6;
     for (int n = 0; n < 1000; ++n) {
         const double s = random.uniform(0.01, 0.99);
         const double t = random.uniform(0.01, 0.99);
         const SurfacePoint p = evaluate(patch, s, t);
-        const Vec3 fd_s = (evaluate_point(patch, s + h, t) - evaluate_point(patch, s - h, t)) / (2 * h);
-        const Vec3 fd_t = (evaluate_point(patch, s, t + h) - evaluate_point(patch, s, t - h)) / (2 * h);
+        const Vec3 fd_s =
+            (evaluate_point(patch, s + h, t) - evaluate_point(patch, s - h, t)) / (2 * h);
+        const Vec3 fd_t =
+            (evaluate_point(patch, s, t + h) - evaluate_point(patch, s, t - h)) / (2 * h);
         EXPECT_LT(norm(p.du - fd_s), 1e-6 * (1 + norm(p.du)));
         EXPECT_LT(norm(p.dv - fd_t), 1e-6 * (1 + norm(p.dv)));
     }

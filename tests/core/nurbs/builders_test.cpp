@@ -23,7 +23,9 @@ namespace {
 
 constexpr int kSamplesPerFace = 3000;
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 TEST(Builders, EveryFaceLiesOnItsAnalyticShape) {
     test::SeededRandom random(41);
@@ -51,7 +53,8 @@ TEST(Builders, NormalsEqualTheAnalyticOutwardNormal) {
             for (int k = 0; k < kSamplesPerFace; ++k) {
                 const auto [u, v] = test::random_parameters(random, face.surface);
                 const Vec3 p = evaluate_point(face.surface, u, v);
-                worst = std::max(worst, norm(test::outward_normal(face, u, v) - solid.outward(f, p)));
+                worst =
+                    std::max(worst, norm(test::outward_normal(face, u, v) - solid.outward(f, p)));
             }
             EXPECT_LE(worst, 1e-8) << "face " << f;
         }
@@ -96,7 +99,8 @@ TEST(Builders, NormalsOnDegenerateEdgesAreFiniteAndOutward) {
                         const double ui = u + (u < 0.5 ? 1e-7 : -1e-7) * (s.u_max() - s.u_min());
                         const double vi = v + (v < 0.5 ? 1e-7 : -1e-7) * (s.v_max() - s.v_min());
                         const Vec3 expected = solid.outward(f, evaluate_point(s, ui, vi));
-                        EXPECT_LT(norm(n - expected), 1e-4) << "face " << f << " at " << u << ", " << v;
+                        EXPECT_LT(norm(n - expected), 1e-4)
+                            << "face " << f << " at " << u << ", " << v;
                     }
                 }
             }
@@ -112,7 +116,8 @@ TEST(Builders, FacesEncloseTheAnalyticVolume) {
 }
 
 TEST(Builders, VolumeIntegratorAgreesOnTheSharedFilesClosedCylinder) {
-    const NurbsSurface& closed = test::analytic_surface("cylinder_closed_r1.5_h4_one_surface_with_caps");
+    const NurbsSurface& closed =
+        test::analytic_surface("cylinder_closed_r1.5_h4_one_surface_with_caps");
     EXPECT_NEAR(test::enclosed_volume(closed), std::numbers::pi * 1.5 * 1.5 * 4, 1e-10);
 }
 
@@ -123,7 +128,8 @@ void expect_same_parametrisation(const NurbsSurface& built, const NurbsSurface& 
     double worst = 0;
     for (int k = 0; k < 2000; ++k) {
         const auto [u, v] = test::random_parameters(random, reference);
-        worst = std::max(worst, distance(evaluate_point(built, u, v), evaluate_point(reference, u, v)));
+        worst =
+            std::max(worst, distance(evaluate_point(built, u, v), evaluate_point(reference, u, v)));
     }
     EXPECT_LE(worst, 1e-12 * size);
 }
@@ -167,7 +173,8 @@ TEST(Builders, SharedFilesTopCapAndSideCylinderLieOnTheBuiltSolids) {
     const test::SolidCase upright = test::cylinder_case({0, 0, 0}, {0, 0, 4}, 1.5);
     const NurbsSurface& top = test::analytic_surface("cylinder_cap_top_r1.5_z4");
     const test::SolidCase lying = test::cylinder_case({0, 0, 1.5}, {4, 0, 1.5}, 1.5);
-    const NurbsSurface& side = test::analytic_surface("cylinder_closed_on_side_axis_x_r1.5_len4_resting_on_z0");
+    const NurbsSurface& side =
+        test::analytic_surface("cylinder_closed_on_side_axis_x_r1.5_len4_resting_on_z0");
     test::SeededRandom random(45);
     for (int k = 0; k < 2000; ++k) {
         const auto [u, v] = test::random_parameters(random, top);
@@ -176,7 +183,8 @@ TEST(Builders, SharedFilesTopCapAndSideCylinderLieOnTheBuiltSolids) {
         EXPECT_LT(norm(unit_normal(top, u, v) - upright.outward(2, p)), 1e-12);
         const auto [a, b] = test::random_parameters(random, side);
         const Vec3 q = evaluate_point(side, a, b);
-        const double off = std::min({lying.off_shape(0, q), lying.off_shape(1, q), lying.off_shape(2, q)});
+        const double off =
+            std::min({lying.off_shape(0, q), lying.off_shape(1, q), lying.off_shape(2, q)});
         EXPECT_LE(off, 1e-12);
     }
     const Body built = make_cylinder({0, 0, 1.5}, {4, 0, 1.5}, 1.5);
@@ -199,7 +207,8 @@ TEST(Builders, StepFaceIsSplitIntoRectanglesAroundTheUpperBlock) {
     double step_area = 0;
     for (const Face& face : stepped.faces) {
         const SurfacePoint p = evaluate(face.surface, 0.5, 0.5);
-        if (std::abs(p.point.z - 10) < 1e-12 && std::abs(test::outward_normal(face, 0.5, 0.5).z - 1) < 1e-12) {
+        if (std::abs(p.point.z - 10) < 1e-12 &&
+            std::abs(test::outward_normal(face, 0.5, 0.5).z - 1) < 1e-12) {
             step_area += norm(cross(p.du, p.dv));  // bilinear flat rectangles: constant
         }
     }
@@ -216,16 +225,31 @@ std::string error_of(const std::function<void()>& build) {
 }
 
 TEST(Builders, BadDimensionsAreRefusedNamingTheField) {
-    EXPECT_NE(error_of([] { make_sphere({0, 0, 0}, -1); }).find("make_sphere: radius"), std::string::npos);
+    EXPECT_NE(error_of([] {
+                  make_sphere({0, 0, 0}, -1);
+              }).find("make_sphere: radius"),
+              std::string::npos);
     EXPECT_NE(error_of([] { make_sphere({0, 0, NAN}, 1); }).find("center"), std::string::npos);
-    EXPECT_NE(error_of([] { make_torus({0, 0, 0}, 5, 5); }).find("minor_radius"), std::string::npos);
+    EXPECT_NE(error_of([] {
+                  make_torus({0, 0, 0}, 5, 5);
+              }).find("minor_radius"),
+              std::string::npos);
     EXPECT_NE(error_of([] { make_cone({0, 0, 0}, 2, 0); }).find("height"), std::string::npos);
-    EXPECT_NE(error_of([] { make_cylinder({1, 2, 3}, {1, 2, 3}, 1); }).find("axis_start and axis_end"),
+    EXPECT_NE(error_of([] {
+                  make_cylinder({1, 2, 3}, {1, 2, 3}, 1);
+              }).find("axis_start and axis_end"),
               std::string::npos);
-    EXPECT_NE(error_of([] { make_box({0, 0, 0}, {1, -1, 1}); }).find("max - min"), std::string::npos);
-    EXPECT_NE(error_of([] { make_stepped_block({0, 0, 0}, {4, 4, 1}, {4, 2, 1}); }).find("top_size"),
+    EXPECT_NE(error_of([] {
+                  make_box({0, 0, 0}, {1, -1, 1});
+              }).find("max - min"),
               std::string::npos);
-    EXPECT_NE(error_of([] { make_hollow_sphere({0, 0, 0}, 10, 12); }).find("inner_radius"),
+    EXPECT_NE(error_of([] {
+                  make_stepped_block({0, 0, 0}, {4, 4, 1}, {4, 2, 1});
+              }).find("top_size"),
+              std::string::npos);
+    EXPECT_NE(error_of([] {
+                  make_hollow_sphere({0, 0, 0}, 10, 12);
+              }).find("inner_radius"),
               std::string::npos);
 }
 

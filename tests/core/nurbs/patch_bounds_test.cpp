@@ -29,8 +29,9 @@ BezierPatch random_patch(test::SeededRandom& random, int p, int q) {
 Vec3 bilinear(const BezierPatch& patch, double s, double t) {
     const int p = patch.degree_u;
     const int q = patch.degree_v;
-    return patch.cp(0, 0).project() * ((1 - s) * (1 - t)) + patch.cp(p, 0).project() * (s * (1 - t)) +
-           patch.cp(0, q).project() * ((1 - s) * t) + patch.cp(p, q).project() * (s * t);
+    return patch.cp(0, 0).project() * ((1 - s) * (1 - t)) +
+           patch.cp(p, 0).project() * (s * (1 - t)) + patch.cp(0, q).project() * ((1 - s) * t) +
+           patch.cp(p, q).project() * (s * t);
 }
 
 double sampled_deviation(const BezierPatch& patch, test::SeededRandom& random) {
@@ -47,7 +48,8 @@ std::vector<BezierPatch> all_builder_patches() {
     std::vector<BezierPatch> patches;
     for (const test::SolidCase& solid : test::builder_cases()) {
         for (const Face& face : solid.body.faces) {
-            for (BezierPatch& patch : decompose_to_bezier(face.surface)) patches.push_back(std::move(patch));
+            for (BezierPatch& patch : decompose_to_bezier(face.surface))
+                patches.push_back(std::move(patch));
         }
     }
     return patches;
@@ -97,7 +99,8 @@ TEST(PatchBounds, BilinearPatchesAreExactlyFlat) {
         EXPECT_LE(flatness_deviation(decompose_to_bezier(face.surface)[0]), 1e-15);
     }
     BezierPatch twisted;  // a hyperbolic paraboloid is bilinear too
-    twisted.control_points = {Vec4{0, 0, 0, 1}, Vec4{0, 1, 1, 1}, Vec4{1, 0, 1, 1}, Vec4{1, 1, 0, 1}};
+    twisted.control_points = {Vec4{0, 0, 0, 1}, Vec4{0, 1, 1, 1}, Vec4{1, 0, 1, 1},
+                              Vec4{1, 1, 0, 1}};
     EXPECT_EQ(flatness_deviation(twisted), 0.0);
 }
 

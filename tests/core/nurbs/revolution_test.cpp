@@ -23,7 +23,9 @@ struct AxisFrame {
     Vec3 origin, direction;  // direction: unit
 };
 
-double height_along(const AxisFrame& axis, Vec3 p) { return dot(p - axis.origin, axis.direction); }
+double height_along(const AxisFrame& axis, Vec3 p) {
+    return dot(p - axis.origin, axis.direction);
+}
 Vec3 radial(const AxisFrame& axis, Vec3 p) {
     return (p - axis.origin) - axis.direction * height_along(axis, p);
 }
@@ -53,8 +55,8 @@ TEST(Revolution, QuarterKnotsAndArcMidpointsAreAtMultiplesOfFortyFiveDegrees) {
 
 TEST(Revolution, RationalProfileArcSweepsASphere) {
     // A quarter circle of radius 3 from the equator to the pole, weights 1, √2/2, 1.
-    const RationalProfile arc{2, {0, 0, 0, 1, 1, 1},
-                              {{{3, 0, 0}, 1}, {{3, 0, 3}, std::sqrt(0.5)}, {{0, 0, 3}, 1}}};
+    const RationalProfile arc{
+        2, {0, 0, 0, 1, 1, 1}, {{{3, 0, 0}, 1}, {{3, 0, 3}, std::sqrt(0.5)}, {{0, 0, 3}, 1}}};
     const NurbsSurface s = make_revolution(arc, {0, 0, 0}, {0, 1, 0});
     test::SeededRandom random(52);
     for (int k = 0; k < 3000; ++k) {
@@ -66,12 +68,12 @@ TEST(Revolution, RationalProfileArcSweepsASphere) {
 
 TEST(Revolution, NormalIsOnTheRightOfTheProfilesDirectionOfTravel) {
     // Travelling up the axis at positive radius: facing away from the axis.
-    const NurbsSurface up = make_revolution({1, {0, 0, 1, 1}, {{{2, 0, 0}, 1}, {{2, 0, 5}, 1}}},
-                                            {0, 0, 0}, {0, 0, 1});
+    const NurbsSurface up =
+        make_revolution({1, {0, 0, 1, 1}, {{{2, 0, 0}, 1}, {{2, 0, 5}, 1}}}, {0, 0, 0}, {0, 0, 1});
     EXPECT_NEAR(dot(unit_normal(up, 0.0, 0.5), Vec3{1, 0, 0}), 1, 1e-14);
     // Travelling outwards from the axis: facing down the axis.
-    const NurbsSurface out = make_revolution({1, {0, 0, 1, 1}, {{{0, 0, 0}, 1}, {{2, 0, 0}, 1}}},
-                                             {0, 0, 0}, {0, 0, 1});
+    const NurbsSurface out =
+        make_revolution({1, {0, 0, 1, 1}, {{{0, 0, 0}, 1}, {{2, 0, 0}, 1}}}, {0, 0, 0}, {0, 0, 1});
     EXPECT_NEAR(dot(unit_normal(out, 0.3, 0.5), Vec3{0, 0, -1}), 1, 1e-14);
 }
 

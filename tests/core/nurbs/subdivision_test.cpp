@@ -19,8 +19,8 @@ BezierPatch random_patch(test::SeededRandom& random, int p, int q) {
     patch.degree_u = p;
     patch.degree_v = q;
     for (int k = 0; k < (p + 1) * (q + 1); ++k) {
-        patch.control_points.push_back(
-            Vec4::from_point({random.unit(), random.unit(), random.unit()}, random.uniform(0.3, 3)));
+        patch.control_points.push_back(Vec4::from_point(
+            {random.unit(), random.unit(), random.unit()}, random.uniform(0.3, 3)));
     }
     patch.domain = {0.2, 0.6, -1, 3};
     return patch;
@@ -34,7 +34,8 @@ void expect_child_reproduces(const BezierPatch& parent, const BezierPatch& child
         const double s = random.unit();
         const double t = random.unit();
         const double mapped = a + (b - a) * (along_u ? s : t);
-        const Vec3 expected = along_u ? evaluate_point(parent, mapped, t) : evaluate_point(parent, s, mapped);
+        const Vec3 expected =
+            along_u ? evaluate_point(parent, mapped, t) : evaluate_point(parent, s, mapped);
         worst = std::max(worst, distance(evaluate_point(child, s, t), expected));
     }
     EXPECT_LE(worst, 1e-12 * test::control_diagonal(parent));

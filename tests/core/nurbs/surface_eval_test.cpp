@@ -47,7 +47,9 @@ bool near_a_knot(const std::vector<double>& knots, double t, double distance) {
     return false;
 }
 
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 TEST(SurfaceEval, QuarterCylinderMidpointByHand) {
     const SurfacePoint p = evaluate(quarter_cylinder(), 0.5, 0.25);
@@ -107,8 +109,10 @@ TEST(SurfaceEval, DerivativesMatchFiniteDifferencesOnTheTorus) {
         const double u = random.uniform(0.001, 0.999);
         const double v = random.uniform(0.001, 0.999);
         const SurfacePoint p = evaluate(torus, u, v);
-        const Vec3 fd_u = (evaluate_point(torus, u + h, v) - evaluate_point(torus, u - h, v)) / (2 * h);
-        const Vec3 fd_v = (evaluate_point(torus, u, v + h) - evaluate_point(torus, u, v - h)) / (2 * h);
+        const Vec3 fd_u =
+            (evaluate_point(torus, u + h, v) - evaluate_point(torus, u - h, v)) / (2 * h);
+        const Vec3 fd_v =
+            (evaluate_point(torus, u, v + h) - evaluate_point(torus, u, v - h)) / (2 * h);
         // The 9-point circle is only C^1 in the parameter (G^2 in shape): a
         // difference across a knot picks up an O(h) second-derivative jump.
         EXPECT_LT(norm(p.du - fd_u), 1e-4 * norm(p.du));
@@ -162,6 +166,19 @@ TEST(SurfaceEval, DiskCentreNormalIsTheDiskNormal) {
         ASSERT_TRUE(finite(n));
         expect_near(n, {0, 0, -1}, 1e-12);
     }
+}
+
+TEST(SurfaceEval, LongThinStripIsRegularNotDegenerate) {
+    // 1e-5 wide and 1e3 long: its tangents differ in length by 1e-8, an extreme
+    // but regular parametrisation (degenerate means below 1e-9).
+    NurbsSurface strip = quarter_cylinder();
+    strip.degree_u = 1;
+    strip.rows = 2;
+    strip.knots_u = {0, 0, 1, 1};
+    strip.control_points = {
+        {{0, 0, 0}, 1}, {{0, 1e-5, 0}, 1}, {{1e3, 0, 0}, 1}, {{1e3, 1e-5, 0}, 1}};
+    // Su = (1e3, 0, 0), Sv = (0, 1e-5, 0): Su × Sv along +z.
+    expect_near(unit_normal(strip, 0.5, 0.5), {0, 0, 1}, 1e-15);
 }
 
 TEST(SurfaceEval, SurfaceCollapsedToAPointHasAZeroNormalNotNaN) {

@@ -82,7 +82,8 @@ std::map<std::string, NurbsSurface> parse_analytic_solids(const std::string& tex
 
 const std::map<std::string, NurbsSurface>& analytic_solids() {
     static const std::map<std::string, NurbsSurface> solids = [] {
-        const std::string path = std::string(LAMINA_SHARED_DIR) + "/models/analytic_nurbs_solids.txt";
+        const std::string path =
+            std::string(LAMINA_SHARED_DIR) + "/models/analytic_nurbs_solids.txt";
         std::ifstream file(path);
         if (!file) throw std::runtime_error("cannot open " + path);
         std::ostringstream text;
@@ -95,7 +96,8 @@ const std::map<std::string, NurbsSurface>& analytic_solids() {
 const NurbsSurface& analytic_surface(const std::string& name) {
     const auto& solids = analytic_solids();
     const auto found = solids.find(name);
-    if (found == solids.end()) throw std::runtime_error("no SURFACE " + name + " in the analytic file");
+    if (found == solids.end())
+        throw std::runtime_error("no SURFACE " + name + " in the analytic file");
     return found->second;
 }
 

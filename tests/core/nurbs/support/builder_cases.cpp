@@ -17,7 +17,9 @@ double excess(double value, double lo, double hi) {
     return std::max({0.0, lo - value, value - hi});
 }
 
-Vec3 unit(Vec3 v) { return v / norm(v); }
+Vec3 unit(Vec3 v) {
+    return v / norm(v);
+}
 
 SolidCase torus_case(Vec3 c, double major, double minor) {
     SolidCase k;
@@ -30,7 +32,9 @@ SolidCase torus_case(Vec3 c, double major, double minor) {
         const double rho = std::hypot(d.x, d.y);
         return Vec3{(rho - major) * d.x / rho, (rho - major) * d.y / rho, d.z};
     };
-    k.off_shape = [tube_offset, minor](int, Vec3 p) { return std::abs(norm(tube_offset(p)) - minor); };
+    k.off_shape = [tube_offset, minor](int, Vec3 p) {
+        return std::abs(norm(tube_offset(p)) - minor);
+    };
     k.outward = [tube_offset](int, Vec3 p) { return unit(tube_offset(p)); };
     k.inside = [tube_offset, minor](Vec3 p) { return norm(tube_offset(p)) < minor; };
     return k;

@@ -84,7 +84,9 @@ double enclosed_volume(const Body& body) {
     return volume;
 }
 
-double enclosed_volume(const NurbsSurface& closed_surface) { return flux_integral(closed_surface); }
+double enclosed_volume(const NurbsSurface& closed_surface) {
+    return flux_integral(closed_surface);
+}
 
 UV random_parameters(SeededRandom& random, const NurbsSurface& surface) {
     return {random.uniform(surface.u_min(), surface.u_max()),
