@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_daemon_config LABEL daemon DEPS lamina_daemon_config)
