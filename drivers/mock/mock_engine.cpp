@@ -87,17 +87,24 @@ void MockEngine::stop() {
 
 void MockEngine::vanish() {
     // Called from inside the firmware model. Replies due before this moment
-    // were on the wire already: write them, then close, so the host sees
-    // the hang-up; the rest of this tick finds stopped_ set.
+    // are written now; the port closes 20 ms later, so a host that reads
+    // promptly has them before the hang-up (a pty discards unread input when
+    // its master closes) and "the last acknowledged line" is well defined.
+    vanishing_ = true;
     std::string due = write_pending_;
+    write_pending_.clear();
     while (!replies_.empty() && replies_.front().due <= event_time_) {
         due += replies_.front().bytes;
         replies_.pop_front();
     }
+    replies_.clear();
     if (!due.empty()) {
         [[maybe_unused]] ssize_t written = ::write(master_.native_handle(), due.data(), due.size());
     }
-    stop();
+    timer_.cancel();
+    host_timer_.cancel();
+    host_timer_.expires_after(std::chrono::milliseconds(20));
+    host_timer_.async_wait([self = shared_from_this()](asio::error_code) { self->stop(); });
 }
 
 void MockEngine::watch_for_host() {
@@ -143,7 +150,7 @@ void MockEngine::read_more() {
 }
 
 void MockEngine::tick() {
-    if (stopped_) return;
+    if (stopped_ || vanishing_) return;
     const double now = real_now();
     event_time_ = now;
     if (boot_at_ >= 0 && now >= boot_at_) {
@@ -151,16 +158,16 @@ void MockEngine::tick() {
         firmware_.power_on(sim(now));
     }
     land_bytes(now);
-    if (stopped_) return;
+    if (stopped_ || vanishing_) return;
     event_time_ = now;
     firmware_.run(sim(now));
-    if (stopped_) return;
+    if (stopped_ || vanishing_) return;
     flush_replies(now);
     schedule();
 }
 
 void MockEngine::schedule() {
-    if (stopped_) return;
+    if (stopped_ || vanishing_) return;
     constexpr double never = std::numeric_limits<double>::infinity();
     double wake = never;
     if (boot_at_ >= 0) wake = boot_at_;
@@ -191,7 +198,7 @@ double MockEngine::next_line_end_landing() const {
 }
 
 void MockEngine::land_bytes(double now) {
-    while (!wire_in_.empty() && !stopped_) {
+    while (!wire_in_.empty() && !stopped_ && !vanishing_) {
         Chunk& chunk = wire_in_.front();
         const double when = std::max(last_landing_, chunk.arrival) + byte_time_;
         if (when > now) return;
@@ -207,7 +214,7 @@ void MockEngine::land_byte(char c, double when) {
     const double t = sim(when);
     auto deliver = [&](char byte) {
         firmware_.run(t);
-        if (!stopped_) firmware_.receive(byte, t);
+        if (!stopped_ && !vanishing_) firmware_.receive(byte, t);
     };
     if (is_line_end(c)) {
         deliver(c);
@@ -250,7 +257,7 @@ void MockEngine::note_wire_fault(const char* name) {
 }
 
 void MockEngine::queue_reply(const std::string& line) {
-    if (stopped_ || !host_connected_) return;
+    if (stopped_ || vanishing_ || !host_connected_) return;
     std::string bytes = line + "\n";
     bool flipped_any = false;
     for (char& c : bytes) {
@@ -269,7 +276,7 @@ void MockEngine::flush_replies(double now) {
         write_pending_ += replies_.front().bytes;
         replies_.pop_front();
     }
-    if (writing_ || write_pending_.empty() || stopped_) return;
+    if (writing_ || write_pending_.empty() || stopped_ || vanishing_) return;
     write_buffer_.swap(write_pending_);
     write_pending_.clear();
     writing_ = true;

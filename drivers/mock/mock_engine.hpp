@@ -81,6 +81,7 @@ private:
     MarlinFirmware firmware_;
 
     bool stopped_ = false;
+    bool vanishing_ = false;  // vanish fault: closing in a moment, nothing more happens
     bool host_connected_ = false;
     double boot_at_ = -1;
     double event_time_ = 0;  // real time of what the firmware is reacting to (replies leave from here)
