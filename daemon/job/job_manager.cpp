@@ -21,16 +21,6 @@ bool is_sendable(const std::string& line) {
 }
 }  // namespace
 
-JobScripts JobScripts::defaults() {
-    JobScripts s;
-    // Park: finish moves, lift 5 mm relative, keep the heaters (resume needs them).
-    s.pause = {"M400", "G91", "G1 Z5 F600", "G90"};
-    s.resume = {"G91", "G1 Z-5 F600", "G90"};
-    s.cancel = {"M400", "G91", "G1 Z5 F600", "G90", "M104 S0", "M140 S0", "M107", "M84"};
-    s.safe_stop = {"M104 S0", "M140 S0", "M107", "M84"};
-    return s;
-}
-
 JobManager::JobManager(asio::io_context& io, PrinterChannel& printer, JobRecordStore& store, int lookahead_layers,
                        Observers observers)
     : io_(io),
@@ -106,7 +96,8 @@ long long JobManager::start(JobSpec spec) {
     record_.profile = spec.profile;
     record_.total_layers = spec.source->layer_count();
     record_.started_at = unix_now();
-    scripts_ = std::move(spec.scripts);
+    park_ = spec.park;
+    tracker_.reset();
     int planner_hold = spec.planner->layers_needed_ahead();
     int capacity = std::max(1, lookahead_layers_ - planner_hold - 1);
     queue_ = std::make_shared<LookaheadQueue>(static_cast<std::size_t>(capacity));
@@ -151,13 +142,18 @@ void JobManager::send_line(std::string line) {
     printer_.send(std::move(line));
 }
 
+void JobManager::send_job_line(std::string line) {
+    tracker_.observe(line);
+    send_line(std::move(line));
+    ++record_.lines_sent;
+}
+
 void JobManager::feed() {
     JobState s = machine_.state();
     if ((s != JobState::slicing && s != JobState::printing) || script_running_ || !queue_) return;
     std::string line;
     while (printer_.room() > 0 && next_line(line)) {
-        send_line(std::move(line));
-        ++record_.lines_sent;
+        send_job_line(std::move(line));
         if (machine_.state() == JobState::slicing) transition(JobEvent::first_line_sent);
     }
     check_finished();
@@ -212,7 +208,7 @@ void JobManager::pause(Done done) {
     long long id = record_.id;
     when_drained([this, id, done = std::move(done)] {
         if (record_.id != id || machine_.state() != JobState::paused) return done("the job ended while pausing");
-        run_script(scripts_.pause, [done] { done(std::nullopt); });
+        run_script(pause_script(tracker_.position(), park_), [done] { done(std::nullopt); });
     });
 }
 
@@ -220,7 +216,7 @@ void JobManager::resume(Done done) {
     if (!next_state(machine_.state(), JobEvent::resume) || script_running_)
         throw JobStateError(refusal_message(machine_.state(), JobEvent::resume));
     if (!printer_.ready()) throw JobStateError("cannot resume: the printer is not connected");
-    run_script(scripts_.resume, [this, done = std::move(done)] {
+    run_script(resume_script(tracker_.position(), park_), [this, done = std::move(done)] {
         if (machine_.state() != JobState::paused) return done("the job ended while resuming");
         transition(JobEvent::resume);
         feed();
@@ -237,7 +233,7 @@ void JobManager::cancel(std::string why, Done done) {
     current_.reset();
     long long id = record_.id;
     when_drained([this, id, done = std::move(done)] {
-        run_script(scripts_.cancel, [this, id, done] {
+        run_script(cancel_script(tracker_.position(), park_), [this, id, done] {
             if (record_.id == id && machine_.state() == JobState::cancelling) transition(JobEvent::cancel_finished);
             done(std::nullopt);
         });
@@ -256,7 +252,7 @@ void JobManager::fail(const std::string& reason) {
     // safe stop goes out regardless, when the printer can still take it.
     if (printer_.ready()) {
         acked_all_ = sent_all_;
-        for (const std::string& line : scripts_.safe_stop) send_line(line);
+        for (const std::string& line : safe_stop_script()) send_line(line);
     }
 }
 

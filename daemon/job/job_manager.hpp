@@ -25,6 +25,7 @@
 #include "daemon/job/job_state.hpp"
 #include "daemon/job/layer_source.hpp"
 #include "daemon/job/lookahead_queue.hpp"
+#include "daemon/job/position_tracker.hpp"
 #include "daemon/job/printer_channel.hpp"
 #include "daemon/job/slicing_worker.hpp"
 
@@ -36,20 +37,12 @@ public:
     explicit JobStateError(const std::string& message) : std::runtime_error(message) {}
 };
 
-struct JobScripts {
-    std::vector<std::string> pause;   // park the head safely
-    std::vector<std::string> resume;  // back to where it was
-    std::vector<std::string> cancel;  // end script, heaters off
-    std::vector<std::string> safe_stop;  // after a failure: heaters off, motors off
-    static JobScripts defaults();
-};
-
 struct JobSpec {
     std::string file;
     std::string profile;
     std::unique_ptr<LayerSource> source;
     std::unique_ptr<GcodePlanner> planner;
-    JobScripts scripts = JobScripts::defaults();
+    ParkSettings park;  // pause, resume and cancel scripts (position_tracker.hpp)
 };
 
 class JobManager {
@@ -87,12 +80,15 @@ public:
     std::optional<double> remaining_seconds() const;
     // The most recent sliced layers (job.layer), nullptr when not kept.
     const Layer* recent_layer(std::size_t index) const;
+    const HeadPosition& head_position() const { return tracker_.position(); }
+    const ParkSettings& park() const { return park_; }
 
 private:
     bool transition(JobEvent event);
     void feed();
     bool next_line(std::string& line);
     void send_line(std::string line);
+    void send_job_line(std::string line);
     void when_drained(std::function<void()> then);
     void check_drained();
     void check_finished();
@@ -109,7 +105,8 @@ private:
 
     JobStateMachine machine_;
     JobRecord record_;
-    JobScripts scripts_;
+    ParkSettings park_;
+    PositionTracker tracker_;  // where the head is, from the job lines sent
     std::shared_ptr<LookaheadQueue> queue_;
     std::unique_ptr<SlicingWorker> worker_;
     bool worker_done_ = false;     // everything is in the queue

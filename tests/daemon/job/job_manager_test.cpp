@@ -132,7 +132,7 @@ TEST_F(JobManagerTest, PauseStopsFeedingAtOnceThenParksAndResumeContinues) {
     ASSERT_TRUE(print_until([&] { return paused; }));
     // Only the pause script followed the pause: no job line.
     std::vector<std::string> after(channel_.sent.begin() + static_cast<long>(sent_at_pause), channel_.sent.end());
-    EXPECT_EQ(after, JobScripts::defaults().pause);
+    EXPECT_EQ(after, pause_script(m.head_position(), m.park()));
     settle();
     EXPECT_EQ(channel_.sent.size(), sent_at_pause + after.size()) << "nothing is fed while paused";
     bool resumed = false;
@@ -142,7 +142,7 @@ TEST_F(JobManagerTest, PauseStopsFeedingAtOnceThenParksAndResumeContinues) {
     // With the scripts removed, the program is exactly the planner's.
     std::vector<std::string> program = channel_.sent;
     auto pause_at = program.begin() + static_cast<long>(sent_at_pause);
-    program.erase(pause_at, pause_at + static_cast<long>(after.size() + JobScripts::defaults().resume.size()));
+    program.erase(pause_at, pause_at + static_cast<long>(after.size() + resume_script(m.head_position(), m.park()).size()));
     EXPECT_EQ(program, FakePlanner::expected_program(20, 10));
 }
 
@@ -154,7 +154,7 @@ TEST_F(JobManagerTest, CancelRunsTheCancelScriptWithHeatersOffAndIsRecorded) {
     m.cancel("cancelled by the user", [&](std::optional<std::string> error) { cancelled = !error; });
     ASSERT_TRUE(print_until([&] { return cancelled; }));
     EXPECT_EQ(m.state(), JobState::cancelled);
-    const auto& cancel = JobScripts::defaults().cancel;
+    const auto cancel = cancel_script(m.head_position(), m.park());
     ASSERT_GE(channel_.sent.size(), cancel.size());
     EXPECT_TRUE(std::equal(cancel.begin(), cancel.end(), channel_.sent.end() - static_cast<long>(cancel.size())));
     EXPECT_NE(std::find(cancel.begin(), cancel.end(), "M104 S0"), cancel.end());
@@ -170,7 +170,7 @@ TEST_F(JobManagerTest, AModelErrorMidwayFailsTheJobNamingTheLayerAndStopsTheHeat
     ASSERT_TRUE(print_until([&] { return m.state() == JobState::failed; }));
     EXPECT_NE(m.record().last_error.find("layer 12"), std::string::npos) << m.record().last_error;
     EXPECT_NE(m.record().last_error.find("degenerate surface"), std::string::npos);
-    const auto& safe = JobScripts::defaults().safe_stop;
+    const auto safe = safe_stop_script();
     EXPECT_TRUE(std::equal(safe.begin(), safe.end(), channel_.sent.end() - static_cast<long>(safe.size())));
     EXPECT_EQ(store_->load()->state, JobState::failed);
 }
