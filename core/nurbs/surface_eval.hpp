@@ -1,6 +1,7 @@
 // Evaluation of a rational B-spline surface: point, first partial derivatives
 // (quotient rule on the homogeneous surface) and unit normal. Parameters
-// outside the domain are clamped to it. Pure functions; any thread.
+// outside the domain are clamped to it. The surface must be valid (see
+// validate_surface in surface_check.hpp). Pure functions; any thread.
 #pragma once
 
 #include "core/geometry/vec.hpp"
