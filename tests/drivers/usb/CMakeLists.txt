@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_drivers_usb LABEL drivers DEPS lamina_drivers_usb)
