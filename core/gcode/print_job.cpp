@@ -9,6 +9,7 @@
 #include "core/gcode/number_format.hpp"
 #include "core/gcode/profile.hpp"
 #include "core/toolpath/layer_planner.hpp"
+#include "core/toolpath/simplify.hpp"
 
 namespace lamina {
 
@@ -74,7 +75,13 @@ std::vector<std::string> PrintJob::push_layer(Layer layer) {
                          " (layers come in order, one per layer height)");
     }
     ++next_input_;
-    // Touch features have no area: only the regions matter from here on.
+    // Touch features have no area: only the regions matter from here on,
+    // simplified once (within half the path tolerance) for every later use.
+    const double tolerance = toolpath_.path_tolerance_mm / 2;
+    for (Region& region : layer.regions) {
+        region.outer = toolpath::simplify_loop(region.outer, tolerance);
+        for (Ring& hole : region.holes) hole = toolpath::simplify_loop(hole, tolerance);
+    }
     pending_.push_back(std::move(layer.regions));
     while (static_cast<int>(pending_.size()) > layers_needed_ahead()) emit_front_layer();
     return append(std::move(out), writer_.take_lines());

@@ -8,6 +8,7 @@
 #include "core/toolpath/infill.hpp"
 #include "core/toolpath/path_order.hpp"
 #include "core/toolpath/perimeters.hpp"
+#include "core/toolpath/simplify.hpp"
 #include "core/toolpath/skirt.hpp"
 
 namespace lamina::toolpath {
@@ -59,6 +60,13 @@ std::vector<ExtrusionPath> infill_paths(const Regions& inner_area, const Regions
     return paths;
 }
 
+std::vector<ExtrusionPath> simplified(std::vector<ExtrusionPath> loops, double tolerance) {
+    for (ExtrusionPath& loop : loops) {
+        if (loop.closed) loop.points = simplify_loop(loop.points, tolerance);
+    }
+    return loops;
+}
+
 void append(std::vector<ExtrusionPath>& out, std::vector<ExtrusionPath> more) {
     out.insert(out.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
 }
@@ -83,10 +91,14 @@ LayerToolpath plan_layer(int index, const Regions& regions, const SkinWindow& wi
     LayerToolpath layer;
     layer.index = index;
     Regions islands = unite_regions(regions);
-    if (index == 0) append(layer.paths, order_nearest(adhesion_loops(islands, settings), position));
+    const double tolerance = settings.path_tolerance_mm;
+    if (index == 0) {
+        append(layer.paths,
+               order_nearest(simplified(adhesion_loops(islands, settings), tolerance), position));
+    }
     for (Region& island : order_islands(std::move(islands), position)) {
         WallSet walls = generate_walls({island}, settings.wall_count, settings.line_width_mm);
-        append(layer.paths, ordered_walls(std::move(walls.walls), position));
+        append(layer.paths, ordered_walls(simplified(std::move(walls.walls), tolerance), position));
         Regions solid = solid_skin_area(walls.inner_area, window, settings.bottom_layers,
                                         settings.top_layers);
         append(layer.paths,

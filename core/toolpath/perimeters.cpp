@@ -4,7 +4,9 @@
 // centre line is the boundary of "shrink the remaining area by w, grow it back
 // by w/2": every point of that loop has a full line width of material around
 // it, and two stretches of the same loop are never closer than w, so the line
-// never overlaps itself or the previous wall.
+// never overlaps itself or the previous wall. Where a wall does not fit (a
+// band narrower than two line widths), the band is left to the infill, which
+// fills it with short lines as long as it is at least half a line wide.
 #include "core/toolpath/perimeters.hpp"
 
 namespace lamina::toolpath {
@@ -24,13 +26,22 @@ WallSet generate_walls(const Regions& island, int wall_count, double line_width_
     WallSet result;
     const double w = line_width_mm;
     Regions remaining = unite_regions(island);
+    Regions gaps;  // parts too narrow for the next wall, left to the infill
     for (int k = 0; k < wall_count && !remaining.empty(); ++k) {
         Regions core = offset_regions(remaining, -w);
         Regions centre = offset_regions(core, w / 2);
+        if (centre.empty()) break;  // no room for this wall anywhere: the rest is infill
         add_loops(centre, k == 0 ? PathRole::outer_wall : PathRole::inner_wall, result.walls);
+        Regions narrow = open_regions(subtract_regions(remaining, offset_regions(centre, w / 2)), w / 4);
+        gaps.insert(gaps.end(), narrow.begin(), narrow.end());
         remaining = std::move(core);
     }
-    result.inner_area = std::move(remaining);
+    if (gaps.empty()) {
+        result.inner_area = std::move(remaining);
+    } else {
+        remaining.insert(remaining.end(), gaps.begin(), gaps.end());
+        result.inner_area = unite_regions(remaining);
+    }
     return result;
 }
 

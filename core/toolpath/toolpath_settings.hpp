@@ -18,6 +18,7 @@ struct ToolpathSettings {
     int skirt_loops = 2;
     double skirt_distance_mm = 5;
     double brim_width_mm = 0;  // > 0: a brim attached to the part instead of a skirt
+    double path_tolerance_mm = 0.01;  // loops are simplified within this distance
 };
 
 }  // namespace lamina::toolpath
