@@ -29,6 +29,7 @@ constexpr Transition kTransitions[] = {
     {S::ready, E::close_requested, S::closed},
     {S::faulted, E::close_requested, S::closed},
     {S::closed, E::close_requested, S::closed},
+    {S::faulted, E::fault, S::faulted},
 };
 
 }  // namespace

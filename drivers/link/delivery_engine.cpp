@@ -105,8 +105,10 @@ void DeliveryEngine::reset_link() {
     oks_to_swallow_ = 0;
     resend_ok_wait_until_.reset();
     deadline_.reset();
-    stall_probe_at_.reset();
+    quiet_probe_at_.reset();
     failed_probes_ = 0;
+    error_last_line_.reset();
+    implausible_request_.reset();
 }
 
 // ---- sending --------------------------------------------------------------
@@ -165,7 +167,7 @@ void DeliveryEngine::send_probe(TimePoint now, bool counted) {
     if (events_.log) {
         events_.log("probe N" + std::to_string(n) + (counted ? " (deadline missed, probe " +
                                                                    std::to_string(failed_probes_) + ")"
-                                                             : " (stalled after a resend or wait)"));
+                                                             : " (no acknowledgement for a while)"));
     }
     send_framed(n, framed, false, now);
     if (counted) deadline_ = now + options_.deadlines.ordinary;
@@ -188,7 +190,7 @@ void DeliveryEngine::finish_if_drained() {
     if (state_ == StreamState::draining && window_.lines_in_flight() == 0 && !replay_cursor_ &&
         !resend_ok_wait_until_) {
         deadline_.reset();
-        stall_probe_at_.reset();
+        quiet_probe_at_.reset();
         transition(StreamEvent::all_acknowledged);
     }
 }
@@ -203,7 +205,6 @@ void DeliveryEngine::acknowledged(long long n, TimePoint /*now*/) {
         replayed_n_.reset();
         coalesce_budget_ = 0;
         same_n_replays_ = 0;
-        stall_probe_at_.reset();
     }
     if (history_.contains(n) && history_.tag(n) == job) {
         ++job_acknowledged_;
@@ -232,8 +233,10 @@ void DeliveryEngine::acknowledge_through(long long n, TimePoint now) {
 void DeliveryEngine::restart_deadline(TimePoint now) {
     if (window_.lines_in_flight() == 0) {
         deadline_.reset();
+        quiet_probe_at_.reset();
         return;
     }
+    quiet_probe_at_ = now + options_.quiet_probe_after;
     deadline_ = now + deadline_for(body_of(window_.in_flight().front().n), options_.deadlines).budget;
 }
 
@@ -265,7 +268,6 @@ bool DeliveryEngine::probe_in_flight() const {
 void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
     const Reply reply = parse_reply(line);
     if (events_.reply) events_.reply(reply, line);
-    if (stall_probe_at_) stall_probe_at_ = now + options_.stall_probe_after;
     const bool resend = std::holds_alternative<ResendReply>(reply);
     std::visit(Overloaded{
                    [&](const OkReply& ok) { handle_ok(ok, now); },
@@ -273,11 +275,11 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
                    [&](const CommErrorReply& error) {
                        last_error_was_line_number_ =
                            error.message.find("Line Number is not") != std::string::npos;
-                       if (active()) stall_probe_at_ = now + options_.stall_probe_after;
+                       error_last_line_ = error.last_line;
                    },
                    [&](const BusyReply&) {
                        failed_probes_ = 0;
-                       restart_deadline(now);
+                       if (window_.lines_in_flight() > 0) restart_deadline(now);  // alive and working
                    },
                    [&](const WaitReply&) {
                        if (active() && window_.lines_in_flight() > 0 && !probe_in_flight()) {
@@ -332,6 +334,7 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
 }
 
 void DeliveryEngine::take_resend_ok(TimePoint now) {
+    resends_without_ok_ = 0;
     if (resend_ok_wait_until_) {
         if (ok_after_resend_ == OkAfterResend::detect) {
             ok_after_resend_ = OkAfterResend::yes;
@@ -355,6 +358,7 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     }
     long long n = requested;
     if (renumbered_from_ && n == *renumbered_from_ && history_.contains(0)) n = 0;  // M110 was lost
+    if (!plausible_request(n, requested)) return;
     if (!history_.contains(n) && n != highest_sent_ + 1) {
         const std::string held = history_.size() == 0 ? std::string("nothing")
                                                       : std::to_string(history_.oldest()) + ".." +
@@ -389,7 +393,6 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     ++replays_;
     if (events_.resend) events_.resend(n);
     if (n <= highest_sent_) replay_cursor_ = n;
-    stall_probe_at_ = now + options_.stall_probe_after;
     switch (ok_after_resend_) {
         case OkAfterResend::yes: ++oks_to_swallow_; break;
         case OkAfterResend::detect: resend_ok_wait_until_ = now + options_.ok_after_resend_wait; break;
@@ -398,20 +401,39 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     restart_deadline(now);
 }
 
+// The printer accepted every acknowledged line, so it can only ask for
+// last acknowledged + 1 … last sent + 1. Replies carry no checksum: a request
+// outside that range is believed only when the error line before it agrees
+// or the same request comes twice in a row; otherwise it is taken for noise
+// and ignored (a quiet probe will make the printer ask again).
+bool DeliveryEngine::plausible_request(long long n, long long requested) {
+    const bool in_range = n >= last_acknowledged_n_ + 1 && n <= highest_sent_ + 1;
+    const bool corroborated = error_last_line_ && *error_last_line_ + 1 == requested;
+    const bool repeated = implausible_request_ == requested;
+    error_last_line_.reset();
+    if (in_range || corroborated || repeated) {
+        implausible_request_.reset();
+        return true;
+    }
+    implausible_request_ = requested;
+    if (events_.log) events_.log("implausible resend request for " + std::to_string(requested) + " ignored");
+    return false;
+}
+
 // ---- time -----------------------------------------------------------------
 
 void DeliveryEngine::on_tick(TimePoint now) {
     if (resend_ok_wait_until_ && now >= *resend_ok_wait_until_) {
         resend_ok_wait_until_.reset();
-        if (ok_after_resend_ == OkAfterResend::detect) {
+        if (ok_after_resend_ == OkAfterResend::detect && ++resends_without_ok_ >= 3) {
             ok_after_resend_ = OkAfterResend::no;
             if (events_.log) events_.log("firmware sends no ok after resend");
         }
     }
     if (!active()) return;
-    if (stall_probe_at_ && now >= *stall_probe_at_) {
-        stall_probe_at_.reset();
-        coalesce_budget_ = 0;  // silence: no stale request is on its way any more
+    if (quiet_probe_at_ && now >= *quiet_probe_at_) {
+        quiet_probe_at_.reset();  // re-armed by the next acknowledgement
+        coalesce_budget_ = 0;     // silence: no stale request is on its way any more
         if (!probe_in_flight()) send_probe(now, false);
     }
     if (deadline_ && now >= *deadline_) {
@@ -427,7 +449,7 @@ void DeliveryEngine::on_tick(TimePoint now) {
 
 std::optional<TimePoint> DeliveryEngine::next_wakeup() const {
     std::optional<TimePoint> earliest = resend_ok_wait_until_;
-    for (const auto& t : {deadline_, stall_probe_at_}) {
+    for (const auto& t : {deadline_, quiet_probe_at_}) {
         if (t && active() && (!earliest || *t < *earliest)) earliest = t;
     }
     return earliest;

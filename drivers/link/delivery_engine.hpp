@@ -46,12 +46,14 @@ struct EngineOptions {
     int max_failed_probes = 3;         // then "printer unresponsive"
     int resend_loop_limit = 10;        // the same N this many times: "resend loop at line N"
     OkAfterResend ok_after_resend = OkAfterResend::detect;
-    // While detecting: how long to wait for the `ok` after the first resend.
+    // While detecting: how long to wait for the `ok` after a resend. One `ok`
+    // in that time settles "yes"; three resends without one settle "no".
     Duration ok_after_resend_wait = std::chrono::milliseconds(100);
-    // After a resend or communication error, a printer silent this long is
-    // probed (a lost resend request or a lost `ok`); such probes are not counted
-    // as failed ones.
-    Duration stall_probe_after = std::chrono::milliseconds(1000);
+    // Lines in flight and no acknowledgement for this long (a lost `ok`, a
+    // lost resend request): one numbered M105 probe, harmless if the printer
+    // is merely busy. Such quiet probes are not counted as failed probes;
+    // the per-command deadline still decides when the printer is unresponsive.
+    Duration quiet_probe_after = std::chrono::milliseconds(1000);
     std::size_t history_lines = 0;     // 0: SendHistory::capacity_for_window
 };
 
@@ -125,6 +127,7 @@ private:
     void acknowledge_through(long long n, TimePoint now);
     void acknowledged(long long n, TimePoint now);
     void restart_deadline(TimePoint now);
+    bool plausible_request(long long n, long long requested);
     void finish_if_drained();
 
     void handle_ok(const OkReply& ok, TimePoint now);
@@ -165,6 +168,11 @@ private:
     int same_n_replays_ = 0;
     OkAfterResend ok_after_resend_;
     int oks_to_swallow_ = 0;
+    int resends_without_ok_ = 0;  // while detecting the dialect
+    // The last communication error's "Last Line", to corroborate the request
+    // that follows (replies carry no checksum; noise can change a number).
+    std::optional<long long> error_last_line_;
+    std::optional<long long> implausible_request_;
     std::optional<TimePoint> resend_ok_wait_until_;
     // Renumbering: until N0 M110 N0 is acknowledged, a request for the old
     // counter's next number means the M110 was lost.
@@ -172,7 +180,7 @@ private:
 
     // Deadlines and probes.
     std::optional<TimePoint> deadline_;
-    std::optional<TimePoint> stall_probe_at_;
+    std::optional<TimePoint> quiet_probe_at_;
     int failed_probes_ = 0;
 };
 

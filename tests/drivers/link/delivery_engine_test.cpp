@@ -194,6 +194,7 @@ TEST(DeliveryEngine, CoalescesRepetierStyleTripleResends) {
 TEST(DeliveryEngine, KeepsCreditExactWithoutOkAfterResend) {
     EngineOptions options = window_of(3);
     options.ok_after_resend_wait = 50ms;
+    options.ok_after_resend = OkAfterResend::detect;
     Harness h(options);
     ListSource source(moves(6));
     h.engine.start(source, h.now);
@@ -242,7 +243,7 @@ TEST(DeliveryEngine, AChecksumErrorAfterTheReplayIsAGenuineNewRequest) {
 
 TEST(DeliveryEngine, ASilentPrinterAfterAResendIsProbedSoon) {
     EngineOptions options = window_of(4);
-    options.stall_probe_after = 200ms;
+    options.quiet_probe_after = 200ms;
     Harness h(options);
     ListSource source(moves(8));
     h.engine.start(source, h.now);
@@ -284,6 +285,7 @@ TEST(DeliveryEngine, ARequestOutsideTheHistoryAbortsWithoutGuessing) {
     h.engine.start(source, h.now);
     for (int i = 0; i < 300; ++i) h.reply("ok");
     const std::size_t mark = h.wire.size();
+    h.reply("Error:checksum mismatch, Last Line: 4");
     h.reply("Resend: 5");
     ASSERT_TRUE(h.failure);
     EXPECT_NE(h.failure->reason.find("resend outside history"), std::string::npos) << h.failure->reason;
@@ -292,10 +294,27 @@ TEST(DeliveryEngine, ARequestOutsideTheHistoryAbortsWithoutGuessing) {
     EXPECT_EQ(h.engine.state(), StreamState::idle);
 }
 
+TEST(DeliveryEngine, AnUncorroboratedImplausibleRequestIsTakenForNoise) {
+    Harness h(window_of(3));
+    ListSource source(moves(400));
+    h.engine.start(source, h.now);
+    for (int i = 0; i < 300; ++i) h.reply("ok");
+    const std::size_t mark = h.wire.size();
+    h.reply("Error:checksum mismatch, Last Line: 299");
+    h.reply("Resend: 20");  // "Resend: 300" garbled
+    EXPECT_FALSE(h.failure);
+    EXPECT_EQ(h.wire.size(), mark);
+    h.reply("Resend: 20");  // asked twice: the printer means it
+    ASSERT_TRUE(h.failure);
+    EXPECT_NE(h.failure->reason.find("resend outside history"), std::string::npos);
+}
+
 TEST(DeliveryEngine, ARequestForALineNeverSentIsOutsideTheHistory) {
     Harness h(window_of(3));
     ListSource source(moves(10));
     h.engine.start(source, h.now);
+    h.reply("Resend: 50");
+    EXPECT_FALSE(h.failure);
     h.reply("Resend: 50");
     ASSERT_TRUE(h.failure);
     EXPECT_NE(h.failure->reason.find("resend outside history"), std::string::npos);
@@ -359,6 +378,7 @@ TEST(DeliveryEngine, HomingGetsItsLongDeadline) {
     EngineOptions options = window_of(1);
     options.deadlines.ordinary = 100ms;
     options.deadlines.homing = 1000ms;
+    options.quiet_probe_after = 10s;
     Harness h(options);
     ListSource source({"G28", "G1 X1"});
     h.engine.start(source, h.now);
