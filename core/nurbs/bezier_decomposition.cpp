@@ -7,6 +7,7 @@
 
 #include "core/nurbs/homogeneous_grid.hpp"
 #include "core/nurbs/knot_vector.hpp"
+#include "core/nurbs/surface_check.hpp"
 
 namespace lamina {
 namespace {
@@ -24,6 +25,7 @@ void raise_to_full_multiplicity(detail::HomogeneousGrid& grid, bool along_u,
 }  // namespace
 
 std::vector<BezierPatch> decompose_to_bezier(const NurbsSurface& surface) {
+    check_surface_shape(surface);
     const std::vector<double> us = distinct_knots(surface.knots_u, surface.degree_u, surface.rows);
     const std::vector<double> vs = distinct_knots(surface.knots_v, surface.degree_v, surface.cols);
     detail::HomogeneousGrid grid = detail::to_homogeneous(surface);

@@ -6,11 +6,13 @@
 #include "core/error.hpp"
 #include "core/nurbs/homogeneous_grid.hpp"
 #include "core/nurbs/knot_vector.hpp"
+#include "core/nurbs/surface_check.hpp"
 
 namespace lamina {
 namespace {
 
 NurbsSurface insert(const NurbsSurface& surface, bool along_u, double t, int times) {
+    check_surface_shape(surface);
     if (times <= 0) return surface;
     const std::string name = along_u ? "insert_knot_u" : "insert_knot_v";
     const double lo = along_u ? surface.u_min() : surface.v_min();

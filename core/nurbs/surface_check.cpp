@@ -19,6 +19,22 @@ std::string number(double value) {
 
 }  // namespace
 
+void check_surface_shape(const NurbsSurface& s) {
+    const bool degrees_ok = s.degree_u >= 1 && s.degree_u <= kMaxDegree && s.degree_v >= 1 &&
+                            s.degree_v <= kMaxDegree && s.rows > s.degree_u && s.cols > s.degree_v;
+    const bool sizes_ok = degrees_ok &&
+                          s.knots_u.size() == static_cast<std::size_t>(s.rows + s.degree_u + 1) &&
+                          s.knots_v.size() == static_cast<std::size_t>(s.cols + s.degree_v + 1) &&
+                          s.control_points.size() ==
+                              static_cast<std::size_t>(s.rows) * static_cast<std::size_t>(s.cols);
+    if (!sizes_ok) {
+        throw InputError("NURBS surface of degree " + std::to_string(s.degree_u) + " x " +
+                         std::to_string(s.degree_v) + " with " + std::to_string(s.rows) + " x " +
+                         std::to_string(s.cols) + " control points has inconsistent sizes " +
+                         "(knots or control points); validate_surface names the field");
+    }
+}
+
 void validate_surface(const NurbsSurface& surface, const std::string& what) {
     validate_knot_vector(surface.knots_u, surface.degree_u, surface.rows, what + " knots_u");
     validate_knot_vector(surface.knots_v, surface.degree_v, surface.cols, what + " knots_v");

@@ -15,4 +15,10 @@ namespace lamina {
 // "body 'b' face 2 control_points[3][1].weight: must be positive, got 0".
 void validate_surface(const NurbsSurface& surface, const std::string& what);
 
+// The O(1) structural checks every kernel entry point makes so that it never
+// reads outside its arrays: degrees within 1..kMaxDegree, more control points
+// than the degree, and knot and control-point counts that fit the grid.
+// Throws InputError (without naming a field: validate_surface does that).
+void check_surface_shape(const NurbsSurface& surface);
+
 }  // namespace lamina

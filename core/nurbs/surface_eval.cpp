@@ -9,10 +9,12 @@
 #include "core/nurbs/basis.hpp"
 #include "core/nurbs/knot_vector.hpp"
 #include "core/nurbs/regular_normal.hpp"
+#include "core/nurbs/surface_check.hpp"
 
 namespace lamina {
 
 SurfacePoint evaluate(const NurbsSurface& surface, double u, double v) {
+    check_surface_shape(surface);
     const int p = surface.degree_u;
     const int q = surface.degree_v;
     u = std::clamp(u, surface.u_min(), surface.u_max());

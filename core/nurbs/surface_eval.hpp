@@ -1,7 +1,8 @@
 // Evaluation of a rational B-spline surface: point, first partial derivatives
 // (quotient rule on the homogeneous surface) and unit normal. Parameters
 // outside the domain are clamped to it. The surface must be valid (see
-// validate_surface in surface_check.hpp). Pure functions; any thread.
+// validate_surface in surface_check.hpp); one whose sizes do not fit together
+// is refused with InputError. Pure functions; any thread.
 #pragma once
 
 #include "core/geometry/vec.hpp"

@@ -62,5 +62,18 @@ TEST(SurfaceCheck, NonFiniteCoordinateNamesTheControlPoint) {
               "body 'b' face 2 control_points[8][0]: coordinates must be finite numbers");
 }
 
+TEST(SurfaceCheck, ShapeCheckRefusesSizesThatDoNotFitTogether) {
+    EXPECT_NO_THROW(check_surface_shape(kTorus));
+    NurbsSurface s = kTorus;
+    s.rows = 10;
+    EXPECT_THROW(check_surface_shape(s), InputError);
+    s = kTorus;
+    s.degree_u = 0;
+    EXPECT_THROW(check_surface_shape(s), InputError);
+    s = kTorus;
+    s.knots_v.pop_back();
+    EXPECT_THROW(check_surface_shape(s), InputError);
+}
+
 }  // namespace
 }  // namespace lamina

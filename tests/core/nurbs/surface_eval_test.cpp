@@ -7,6 +7,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/error.hpp"
 #include "tests/core/nurbs/support/analytic_solids.hpp"
 #include "tests/core/nurbs/support/random.hpp"
 #include "tests/core/nurbs/support/sample_surfaces.hpp"
@@ -179,6 +180,18 @@ TEST(SurfaceEval, LongThinStripIsRegularNotDegenerate) {
         {{0, 0, 0}, 1}, {{0, 1e-5, 0}, 1}, {{1e3, 0, 0}, 1}, {{1e3, 1e-5, 0}, 1}};
     // Su = (1e3, 0, 0), Sv = (0, 1e-5, 0): Su × Sv along +z.
     expect_near(unit_normal(strip, 0.5, 0.5), {0, 0, 1}, 1e-15);
+}
+
+TEST(SurfaceEval, InconsistentSizesAreRefusedInsteadOfReadOutOfBounds) {
+    NurbsSurface s = quarter_cylinder();
+    s.control_points.pop_back();
+    EXPECT_THROW(evaluate(s, 0.5, 0.5), InputError);
+    s = quarter_cylinder();
+    s.knots_u.push_back(1);
+    EXPECT_THROW(evaluate(s, 0.5, 0.5), InputError);
+    s = quarter_cylinder();
+    s.degree_v = 40;
+    EXPECT_THROW(unit_normal(s, 0.5, 0.5), InputError);
 }
 
 TEST(SurfaceEval, SurfaceCollapsedToAPointHasAZeroNormalNotNaN) {
