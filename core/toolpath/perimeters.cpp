@@ -36,12 +36,13 @@ WallSet generate_walls(const Regions& island, int wall_count, double line_width_
         gaps.insert(gaps.end(), narrow.begin(), narrow.end());
         remaining = std::move(core);
     }
-    if (gaps.empty()) {
-        result.inner_area = std::move(remaining);
-    } else {
+    // What is left is for the infill, where at least half a line fits.
+    remaining = open_regions(remaining, w / 4);
+    if (!gaps.empty()) {
         remaining.insert(remaining.end(), gaps.begin(), gaps.end());
-        result.inner_area = unite_regions(remaining);
+        remaining = unite_regions(remaining);
     }
+    result.inner_area = std::move(remaining);
     return result;
 }
 

@@ -1,0 +1,1 @@
+lamina_add_test_suite(test_core_toolpath LABEL core DEPS lamina_core_toolpath)
