@@ -88,10 +88,12 @@ void DeliveryEngine::fail(const std::string& reason) {
         if (events_.log) events_.log("no stream to fail: " + reason);
         return;
     }
-    transition(StreamEvent::fail);
     pending_.reset();
     reset_link();
+    // The failure is reported before the state changes, so whoever watches
+    // the state sees why.
     if (events_.failed) events_.failed({reason, last_acknowledged_n_, job_acknowledged_});
+    transition(StreamEvent::fail);
 }
 
 void DeliveryEngine::clear_failure() { transition(StreamEvent::clear); }

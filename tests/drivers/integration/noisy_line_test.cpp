@@ -1,0 +1,53 @@
+// Issue 5, test 2: 10,000 lines with 2% of the bytes corrupted in each
+// direction, windows 1, 2 and 4: the mock's execution log shows every line
+// executed exactly once, in order. The mock runs its wire fast (1 Mbaud) and
+// its motion 100x accelerated to keep the sweep short. The default run covers
+// seeds 1-2 for every window; NoisyLine/DISABLED_FullSweep (CTest
+// drivers_integration_full_sweep, LABEL slow) covers seeds 1-20.
+#include <gtest/gtest.h>
+
+#include <tuple>
+
+#include "tests/drivers/integration/support/link_harness.hpp"
+
+namespace lamina::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+class NoisyLine : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
+    const auto [seed, window] = GetParam();
+    MockOptions mock;
+    mock.baud = 1000000;
+    mock.speed_factor = 100;
+    mock.faults = "seed=" + std::to_string(seed) + ",rx_flip=0.02,tx_flip=0.02";
+    link::LinkOptions options;
+    options.engine.flow.max_lines = window;
+    options.engine.deadlines.ordinary = 2s;
+    options.engine.quiet_probe_after = 30ms;
+    options.engine.ok_after_resend_wait = 20ms;
+    options.start_wait = 2s;
+    LinkHarness harness(mock, options);
+    ASSERT_EQ(harness.connect(), "");
+    const std::vector<std::string> program = short_moves(10000);
+    const auto failure = harness.stream(program, 600s);
+    ASSERT_FALSE(failure) << failure->reason;
+    EXPECT_EQ(check_executed_exactly_once(harness.executed_job(), program), "");
+    int injected = 0;
+    for (const MockLogEntry& entry : harness.mock().log()) injected += entry.is_fault() ? 1 : 0;
+    EXPECT_GT(injected, 500);  // the noise really happened
+}
+
+std::string name(const ::testing::TestParamInfo<std::tuple<int, int>>& info) {
+    return "seed" + std::to_string(std::get<0>(info.param)) + "_window" + std::to_string(std::get<1>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Representative, NoisyLine,
+                         ::testing::Combine(::testing::Values(1, 2), ::testing::Values(1, 2, 4)), name);
+INSTANTIATE_TEST_SUITE_P(DISABLED_FullSweep, NoisyLine,
+                         ::testing::Combine(::testing::Range(1, 21), ::testing::Values(1, 2, 4)), name);
+
+}  // namespace
+}  // namespace lamina::testing
