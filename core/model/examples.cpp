@@ -21,24 +21,44 @@ using Maker = std::function<Model()>;
 
 const std::vector<std::pair<std::string, Maker>>& makers() {
     static const std::vector<std::pair<std::string, Maker>> list = {
-        {"sphere", [] { return of({make_sphere({0, 0, 20}, 20)}); }},
-        {"torus", [] { return of({make_torus({0, 0, 5}, 20, 5)}); }},
-        {"cone", [] { return of({make_cone({0, 0, 0}, 20, 30)}); }},
-        {"cylinder", [] { return of({make_cylinder({-30, 0, 10}, {30, 0, 10}, 10)}); }},
-        {"box", [] { return of({make_box({-20, -15, 0}, {20, 15, 20})}); }},
+        {"sphere",
+         [] {
+             return of({make_sphere({0, 0, 20}, 20)});
+         }},
+        {"torus",
+         [] {
+             return of({make_torus({0, 0, 5}, 20, 5)});
+         }},
+        {"cone",
+         [] {
+             return of({make_cone({0, 0, 0}, 20, 30)});
+         }},
+        {"cylinder",
+         [] {
+             return of({make_cylinder({-30, 0, 10}, {30, 0, 10}, 10)});
+         }},
+        {"box",
+         [] {
+             return of({make_box({-20, -15, 0}, {20, 15, 20})});
+         }},
         {"stepped",
          [] {
              return of({make_box({-20, -20, 0}, {20, 20, 10}, "base"),
                         make_box({-10, -10, 10}, {10, 10, 20}, "top")});
          }},
         {"stepped_one_body",
-         [] { return of({make_stepped_block({-20, -20, 0}, {40, 40, 10}, {20, 20, 10})}); }},
+         [] {
+             return of({make_stepped_block({-20, -20, 0}, {40, 40, 10}, {20, 20, 10})});
+         }},
         {"two_spheres",
          [] {
-             return of({make_sphere({-10, 0, 15}, 15, "left"),
-                        make_sphere({10, 0, 15}, 15, "right")});
+             return of(
+                 {make_sphere({-10, 0, 15}, 15, "left"), make_sphere({10, 0, 15}, 15, "right")});
          }},
-        {"hollow_sphere", [] { return of({make_hollow_sphere({0, 0, 20}, 20, 15)}); }},
+        {"hollow_sphere",
+         [] {
+             return of({make_hollow_sphere({0, 0, 20}, 20, 15)});
+         }},
     };
     return list;
 }

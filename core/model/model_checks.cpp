@@ -11,7 +11,8 @@ namespace {
 constexpr double relative_epsilon = 1e-9;
 
 std::string face_name(const Model& model, std::size_t b, std::size_t f) {
-    return "body " + std::to_string(b) + " '" + model.bodies[b].name + "' face " + std::to_string(f);
+    return "body " + std::to_string(b) + " '" + model.bodies[b].name + "' face " +
+           std::to_string(f);
 }
 
 // True when all control points lie on one line (or coincide): the face is a
@@ -34,7 +35,8 @@ bool net_is_degenerate(const NurbsSurface& s, double epsilon) {
 
 double signed_area(const TrimLoop& loop) {
     double twice = 0;
-    for (std::size_t k = 0; k < loop.size(); ++k) twice += cross(loop[k], loop[(k + 1) % loop.size()]);
+    for (std::size_t k = 0; k < loop.size(); ++k)
+        twice += cross(loop[k], loop[(k + 1) % loop.size()]);
     return twice / 2;
 }
 
@@ -42,7 +44,8 @@ void check_trim(const Model& model, std::size_t b, std::size_t f, std::vector<Mo
     const Face& face = model.bodies[b].faces[f];
     const NurbsSurface& s = face.surface;
     const auto add = [&](const std::string& text) {
-        out.push_back({static_cast<int>(b), static_cast<int>(f), face_name(model, b, f) + ": " + text});
+        out.push_back(
+            {static_cast<int>(b), static_cast<int>(f), face_name(model, b, f) + ": " + text});
     };
     for (std::size_t k = 0; k < face.trim.size(); ++k) {
         const TrimLoop& loop = face.trim[k];
@@ -51,8 +54,11 @@ void check_trim(const Model& model, std::size_t b, std::size_t f, std::vector<Mo
         });
         if (outside) add("trim loop " + std::to_string(k) + " leaves the face's (u, v) domain");
         const double area = signed_area(loop);
-        if (k == 0 && area < 0) add("trim loop 0 (the outer loop) runs clockwise; it should run counter-clockwise");
-        if (k > 0 && area > 0) add("trim loop " + std::to_string(k) + " (a hole) runs counter-clockwise; it should run clockwise");
+        if (k == 0 && area < 0)
+            add("trim loop 0 (the outer loop) runs clockwise; it should run counter-clockwise");
+        if (k > 0 && area > 0)
+            add("trim loop " + std::to_string(k) +
+                " (a hole) runs counter-clockwise; it should run clockwise");
     }
 }
 
@@ -103,8 +109,8 @@ std::vector<ModelWarning> model_warnings(const Model& model) {
         for (std::size_t b = a + 1; b < bounds.size(); ++b) {
             if (!volumes_overlap(bounds[a], bounds[b])) continue;
             warnings.push_back({-1, -1,
-                                "bodies " + std::to_string(a) + " '" + model.bodies[a].name + "' and " +
-                                    std::to_string(b) + " '" + model.bodies[b].name +
+                                "bodies " + std::to_string(a) + " '" + model.bodies[a].name +
+                                    "' and " + std::to_string(b) + " '" + model.bodies[b].name +
                                     "' overlap (by bounds): they print as their union"});
         }
     }

@@ -22,8 +22,8 @@ Box3 body_bounds(const Body& body);
 Box3 model_bounds(const Model& model);
 
 struct ModelWarning {
-    int body = -1;  // index of the body concerned (-1: the whole model)
-    int face = -1;  // index of the face concerned (-1: the whole body or model)
+    int body = -1;        // index of the body concerned (-1: the whole model)
+    int face = -1;        // index of the face concerned (-1: the whole body or model)
     std::string message;  // complete sentence naming the body (and face)
 };
 

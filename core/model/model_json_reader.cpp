@@ -4,6 +4,7 @@
 // 'sphere' face 2") and the field ("knots[0][3]"), and nothing is defaulted
 // except what FORMATS.md defines (a point without w has weight 1; a face
 // without `reversed` is not reversed; a face without `trim` is untrimmed).
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
@@ -48,7 +49,7 @@ const char* type_name(const Json& value) {
 // Where in the model a value sits: the source name plus the body and face, if
 // any. fail() adds the field and the detail and throws.
 class Place {
-public:
+  public:
     explicit Place(std::string text) : text_(std::move(text)) {}
     Place body(std::size_t index, const std::string* name) const {
         std::string t = text_ + " body " + std::to_string(index);
@@ -62,7 +63,7 @@ public:
         throw InputError(field(field_name) + ": " + detail);
     }
 
-private:
+  private:
     std::string text_;
 };
 
@@ -73,11 +74,13 @@ const Json& require(const Json& object, const char* key, const Place& place) {
 }
 
 void require_object(const Json& value, const Place& place, const std::string& field) {
-    if (!value.is_object()) place.fail(field, std::string("must be an object, not ") + type_name(value));
+    if (!value.is_object())
+        place.fail(field, std::string("must be an object, not ") + type_name(value));
 }
 
 void require_array(const Json& value, const Place& place, const std::string& field) {
-    if (!value.is_array()) place.fail(field, std::string("must be an array, not ") + type_name(value));
+    if (!value.is_array())
+        place.fail(field, std::string("must be an array, not ") + type_name(value));
 }
 
 void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known,
@@ -94,7 +97,8 @@ void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> 
 }
 
 double finite_number(const Json& value, const Place& place, const std::string& field) {
-    if (!value.is_number()) place.fail(field, std::string("must be a number, not ") + type_name(value));
+    if (!value.is_number())
+        place.fail(field, std::string("must be a number, not ") + type_name(value));
     const double x = value.get<double>();
     if (!std::isfinite(x)) place.fail(field, "is not a finite number");
     return x;
@@ -102,7 +106,8 @@ double finite_number(const Json& value, const Place& place, const std::string& f
 
 long long whole_number(const Json& value, const Place& place, const std::string& field) {
     const double x = finite_number(value, place, field);
-    if (x != std::floor(x) || std::fabs(x) > 1e15) place.fail(field, show(x) + " is not a whole number");
+    if (x != std::floor(x) || std::fabs(x) > 1e15)
+        place.fail(field, show(x) + " is not a whole number");
     return static_cast<long long>(x);
 }
 
@@ -128,14 +133,16 @@ void require_pair(const Json& value, const Place& place, const std::string& fiel
 WeightedPoint control_point(const Json& value, const Place& place, const std::string& field) {
     require_array(value, place, field);
     if (value.size() != 3 && value.size() != 4)
-        place.fail(field, "must be [x, y, z] or [x, y, z, w], not " + std::to_string(value.size()) + " numbers");
+        place.fail(field, "must be [x, y, z] or [x, y, z, w], not " + std::to_string(value.size()) +
+                              " numbers");
     WeightedPoint p;
     p.point = {finite_number(value[0], place, indexed(field, 0) + " (x)"),
                finite_number(value[1], place, indexed(field, 1) + " (y)"),
                finite_number(value[2], place, indexed(field, 2) + " (z)")};
     if (value.size() == 4) {
         p.weight = finite_number(value[3], place, indexed(field, 3) + " (w)");
-        if (!(p.weight > 0)) place.fail(indexed(field, 3) + " (w)", "weight " + show(p.weight) + " must be > 0");
+        if (!(p.weight > 0))
+            place.fail(indexed(field, 3) + " (w)", "weight " + show(p.weight) + " must be > 0");
     }
     return p;
 }
@@ -181,17 +188,22 @@ void read_control_net(const Json& value, const Place& place, NurbsSurface& surfa
 TrimLoop trim_loop(const Json& value, const Place& place, const std::string& field) {
     require_array(value, place, field);
     if (value.size() < 3)
-        place.fail(field, "has " + std::to_string(value.size()) + " points; a loop needs at least 3");
+        place.fail(field,
+                   "has " + std::to_string(value.size()) + " points; a loop needs at least 3");
     TrimLoop loop;
     for (std::size_t k = 0; k < value.size(); ++k) {
         const std::string point = indexed(field, k);
         require_array(value[k], place, point);
-        if (value[k].size() != 2) place.fail(point, "must be [u, v], not " + std::to_string(value[k].size()) + " numbers");
+        if (value[k].size() != 2)
+            place.fail(point,
+                       "must be [u, v], not " + std::to_string(value[k].size()) + " numbers");
         loop.push_back({finite_number(value[k][0], place, indexed(point, 0) + " (u)"),
                         finite_number(value[k][1], place, indexed(point, 1) + " (v)")});
     }
     if (loop.front() == loop.back())
-        place.fail(field, "its last point repeats the first (loops close implicitly; give each point once)");
+        place.fail(
+            field,
+            "its last point repeats the first (loops close implicitly; give each point once)");
     return loop;
 }
 
@@ -206,7 +218,8 @@ Face read_face(const Json& value, const Place& place, double scale) {
     for (std::size_t k = 0; k < 2; ++k) {
         const long long d = whole_number(degree[k], place, indexed("degree", k));
         if (d < 1 || d > max_degree)
-            place.fail(indexed("degree", k), std::to_string(d) + " must be between 1 and " + std::to_string(max_degree));
+            place.fail(indexed("degree", k),
+                       std::to_string(d) + " must be between 1 and " + std::to_string(max_degree));
         (k == 0 ? s.degree_u : s.degree_v) = static_cast<int>(d);
     }
 
@@ -218,8 +231,9 @@ Face read_face(const Json& value, const Place& place, double scale) {
         const int d = k == 0 ? s.degree_u : s.degree_v;
         const std::size_t count = (k == 0 ? s.knots_u : s.knots_v).size();
         if (count < static_cast<std::size_t>(2 * (d + 1))) {
-            place.fail(indexed("knots", k), "has " + std::to_string(count) + " knots, too few for degree " +
-                                                std::to_string(d) + " (a clamped vector needs at least " +
+            place.fail(indexed("knots", k), "has " + std::to_string(count) +
+                                                " knots, too few for degree " + std::to_string(d) +
+                                                " (a clamped vector needs at least " +
                                                 std::to_string(2 * (d + 1)) + ")");
         }
     }
@@ -233,7 +247,8 @@ Face read_face(const Json& value, const Place& place, double scale) {
 
     if (auto reversed = value.find("reversed"); reversed != value.end()) {
         if (!reversed->is_boolean())
-            place.fail("reversed", std::string("must be true or false, not ") + type_name(*reversed));
+            place.fail("reversed",
+                       std::string("must be true or false, not ") + type_name(*reversed));
         face.reversed = reversed->get<bool>();
     }
     if (auto trim = value.find("trim"); trim != value.end()) {
@@ -250,7 +265,8 @@ Body read_body(const Json& value, std::size_t index, const Place& model_place, d
     require_object(value, model_place, field);
     const Place unnamed = model_place.body(index, nullptr);
     const Json& name = require(value, "name", unnamed);
-    if (!name.is_string()) unnamed.fail("name", std::string("must be a string, not ") + type_name(name));
+    if (!name.is_string())
+        unnamed.fail("name", std::string("must be a string, not ") + type_name(name));
     Body body;
     body.name = name.get<std::string>();
     const Place place = model_place.body(index, &body.name);
@@ -278,21 +294,40 @@ std::string position_of(std::string_view text, const std::string& literal) {
             line_start = k + 1;
         }
     }
-    return "line " + std::to_string(line) + ", column " + std::to_string(at - line_start + 1) + ": ";
+    return "line " + std::to_string(line) + ", column " + std::to_string(at - line_start + 1) +
+           ": ";
 }
 
 Json parse_text(std::string_view text, const std::string& source_name) {
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
         throw InputError(source_name + ": the file is empty");
+    // nlohmann keeps the last of two equal keys; a file that says a field twice
+    // is ambiguous, so it is refused instead.
+    std::vector<std::vector<std::string>> keys_of_open_objects;
+    const auto refuse_duplicate_keys = [&](int, Json::parse_event_t event, Json& parsed) {
+        if (event == Json::parse_event_t::object_start) keys_of_open_objects.emplace_back();
+        if (event == Json::parse_event_t::object_end) keys_of_open_objects.pop_back();
+        if (event == Json::parse_event_t::key) {
+            std::vector<std::string>& keys = keys_of_open_objects.back();
+            const std::string key = parsed.get<std::string>();
+            if (std::find(keys.begin(), keys.end(), key) != keys.end())
+                throw InputError(source_name + ": the field '" + key +
+                                 "' appears twice in one object");
+            keys.push_back(key);
+        }
+        return true;
+    };
     try {
-        return Json::parse(text);
+        return Json::parse(text, refuse_duplicate_keys);
     } catch (const Json::parse_error& e) {
         std::string detail = e.what();
-        if (auto bracket = detail.find("] "); detail.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+        if (auto bracket = detail.find("] ");
+            detail.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
             detail = detail.substr(bracket + 2);
         const bool at_end = e.byte >= text.size();
-        throw InputError(source_name + ": not valid JSON" + (at_end ? " (the file is truncated)" : "") +
-                         ": " + detail + " (byte " + std::to_string(e.byte) + ")");
+        throw InputError(source_name + ": not valid JSON" +
+                         (at_end ? " (the file is truncated)" : "") + ": " + detail + " (byte " +
+                         std::to_string(e.byte) + ")");
     } catch (const Json::out_of_range& e) {
         // A literal beyond the range of a double ("1e999"): nlohmann names the
         // literal but not where it is, so find it to give line and column.
@@ -326,11 +361,15 @@ Model parse_model_json(std::string_view text, const std::string& source_name) {
     if (!format.is_string() || format.get<std::string>() != "lamina-nurbs")
         place.fail("format", format.dump() + " is not \"lamina-nurbs\"");
     const long long version = whole_number(require(root, "version", place), place, "version");
-    if (version != 1) place.fail("version", std::to_string(version) + " is not supported (this reader reads version 1)");
+    if (version != 1)
+        place.fail("version",
+                   std::to_string(version) + " is not supported (this reader reads version 1)");
     const Json& units = require(root, "units", place);
-    if (!units.is_string()) place.fail("units", std::string("must be a string, not ") + type_name(units));
+    if (!units.is_string())
+        place.fail("units", std::string("must be a string, not ") + type_name(units));
     const double scale = millimetres_per_unit(units.get<std::string>());
-    if (scale == 0) place.fail("units", units.dump() + " is not one of \"mm\", \"cm\", \"m\", \"in\"");
+    if (scale == 0)
+        place.fail("units", units.dump() + " is not one of \"mm\", \"cm\", \"m\", \"in\"");
 
     const Json& bodies = require(root, "bodies", place);
     require_array(bodies, place, "bodies");

@@ -16,7 +16,7 @@ namespace lamina {
 namespace {
 
 class JsonText {
-public:
+  public:
     void raw(std::string_view text) { out_ += text; }
     void string(const std::string& text) {
         try {
@@ -44,7 +44,7 @@ public:
     }
     std::string take() { return std::move(out_); }
 
-private:
+  private:
     std::string out_;
 };
 
@@ -113,8 +113,9 @@ std::string write_model_json(const Model& model) {
         out.string(body.name);
         out.raw(",\n      \"faces\": [\n");
         for (std::size_t f = 0; f < body.faces.size(); ++f) {
-            write_face(out, body.faces[f],
-                       "body " + std::to_string(b) + " '" + body.name + "' face " + std::to_string(f));
+            write_face(
+                out, body.faces[f],
+                "body " + std::to_string(b) + " '" + body.name + "' face " + std::to_string(f));
             out.raw(f + 1 < body.faces.size() ? ",\n" : "\n");
         }
         out.raw(b + 1 < model.bodies.size() ? "      ]\n    },\n" : "      ]\n    }\n");

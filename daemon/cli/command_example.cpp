@@ -41,7 +41,8 @@ int run(const std::vector<std::string>& args) {
     return 0;
 }
 
-const RegisterCommand registration{{"example", usage, "write a built-in example model as JSON", &run}};
+const RegisterCommand registration{
+    {"example", usage, "write a built-in example model as JSON", &run}};
 
 }  // namespace
 }  // namespace lamina::cli

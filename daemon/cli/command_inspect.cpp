@@ -48,16 +48,20 @@ struct Inspection {
 
 Inspection inspect(const std::string& path, const SliceSettings& settings) {
     std::vector<std::string> import_warnings;
-    Inspection result{path, load_model_file(path, &import_warnings, {settings.tolerance_mm}),
-                      settings, {}, {}, {}, 0, 0, {}, 0, {}};
+    Inspection result{path,     load_model_file(path, &import_warnings, {settings.tolerance_mm}),
+                      settings, {},
+                      {},       {},
+                      0,        0,
+                      {},       0,
+                      {}};
     for (std::string& w : import_warnings) result.warnings.push_back({-1, -1, std::move(w)});
     for (const Body& body : result.model.bodies) {
         std::vector<FaceFacts>& facts = result.faces.emplace_back();
         for (const Face& face : body.faces) {
             const NurbsSurface& s = face.surface;
             const std::size_t patches = decompose_to_bezier(s).size();
-            facts.push_back({s.degree_u, s.degree_v, s.rows, s.cols, face.reversed, face.trim.size(),
-                             patches});
+            facts.push_back(
+                {s.degree_u, s.degree_v, s.rows, s.cols, face.reversed, face.trim.size(), patches});
             result.bezier_patches += patches;
         }
         result.body_bounds.push_back(body_bounds(body));
@@ -91,12 +95,13 @@ std::string plural(std::size_t n, const char* one, const char* many) {
 void print_text(const Inspection& in, std::ostream& out) {
     std::size_t face_count = 0;
     for (const Body& body : in.model.bodies) face_count += body.faces.size();
-    out << "model " << in.source << " (units mm): " << plural(in.model.bodies.size(), "body", "bodies")
-        << ", " << plural(face_count, "face", "faces") << "\n";
+    out << "model " << in.source
+        << " (units mm): " << plural(in.model.bodies.size(), "body", "bodies") << ", "
+        << plural(face_count, "face", "faces") << "\n";
     for (std::size_t b = 0; b < in.model.bodies.size(); ++b) {
-        out << "body " << b << " '" << in.model.bodies[b].name << "': "
-            << plural(in.faces[b].size(), "face", "faces") << ", bounds " << range_text(in.body_bounds[b])
-            << "\n";
+        out << "body " << b << " '" << in.model.bodies[b].name
+            << "': " << plural(in.faces[b].size(), "face", "faces") << ", bounds "
+            << range_text(in.body_bounds[b]) << "\n";
         for (std::size_t f = 0; f < in.faces[b].size(); ++f) {
             const FaceFacts& face = in.faces[b][f];
             out << "  face " << f << ": degree " << face.degree_u << "x" << face.degree_v
@@ -109,14 +114,13 @@ void print_text(const Inspection& in, std::ostream& out) {
         }
     }
     const Vec3 size = in.bounds.size();
-    out << "bounds (control net): " << range_text(in.bounds) << "  size " << number(size.x)
-        << " x " << number(size.y) << " x " << number(size.z) << " mm\n";
+    out << "bounds (control net): " << range_text(in.bounds) << "  size " << number(size.x) << " x "
+        << number(size.y) << " x " << number(size.z) << " mm\n";
     out << "bounds (patch index): " << range_text(in.index_bounds) << "\n";
     out << "Bezier patches: " << in.bezier_patches << "\n";
     out << "tiny patches at tolerance " << number(in.settings.tolerance_mm) << " mm, layer height "
         << number(in.settings.layer_height_mm) << " mm: " << in.tiny_patches << " (index built in "
-        << std::fixed << std::setprecision(1) << in.index_build_ms << std::defaultfloat
-        << " ms)\n";
+        << std::fixed << std::setprecision(1) << in.index_build_ms << std::defaultfloat << " ms)\n";
     if (in.warnings.empty()) out << "warnings: none\n";
     for (const ModelWarning& w : in.warnings) out << "warning: " << w.message << "\n";
 }
@@ -184,9 +188,8 @@ int run(const std::vector<std::string>& args) {
     return 0;
 }
 
-const RegisterCommand registration{{"inspect", usage,
-                                    "show a model's bodies, faces, bounds, patch counts and warnings",
-                                    &run}};
+const RegisterCommand registration{
+    {"inspect", usage, "show a model's bodies, faces, bounds, patch counts and warnings", &run}};
 
 }  // namespace
 }  // namespace lamina::cli

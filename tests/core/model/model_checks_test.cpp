@@ -40,15 +40,18 @@ TEST(ModelChecks, BoundsOfTheExamplesAreExact) {
 }
 
 TEST(ModelChecks, CleanExamplesHaveNoWarnings) {
-    for (const char* name : {"sphere", "torus", "cone", "cylinder", "box", "stepped", "stepped_one_body", "hollow_sphere"})
-        EXPECT_TRUE(model_warnings(example_model(name)).empty()) << name << ": " << model_warnings(example_model(name))[0].message;
+    for (const char* name : {"sphere", "torus", "cone", "cylinder", "box", "stepped",
+                             "stepped_one_body", "hollow_sphere"})
+        EXPECT_TRUE(model_warnings(example_model(name)).empty())
+            << name << ": " << model_warnings(example_model(name))[0].message;
 }
 
 TEST(ModelChecks, TouchingBodiesDoNotOverlapButOverlappingSpheresDo) {
     EXPECT_TRUE(model_warnings(example_model("stepped")).empty());
     const std::vector<ModelWarning> warnings = model_warnings(example_model("two_spheres"));
     ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_EQ(warnings[0].message, "bodies 0 'left' and 1 'right' overlap (by bounds): they print as their union");
+    EXPECT_EQ(warnings[0].message,
+              "bodies 0 'left' and 1 'right' overlap (by bounds): they print as their union");
     EXPECT_EQ(warnings[0].body, -1);
 }
 
@@ -70,11 +73,12 @@ TEST(ModelChecks, APoleRowIsNotDegenerate) {
 TEST(ModelChecks, WarnsAboutTrimLoopsOutsideTheDomainOrTurningTheWrongWay) {
     Model model = example_model("box");
     Face& face = model.bodies[0].faces[2];
-    face.trim = {{{0, 0}, {0, 1}, {1, 1}, {1, 0}},               // outer loop clockwise
-                 {{0.2, 0.2}, {0.4, 0.2}, {0.4, 0.4}},           // hole counter-clockwise
-                 {{0.5, 0.5}, {0.5, 1.5}, {0.6, 0.5}}};          // leaves the domain, clockwise
+    face.trim = {{{0, 0}, {0, 1}, {1, 1}, {1, 0}},       // outer loop clockwise
+                 {{0.2, 0.2}, {0.4, 0.2}, {0.4, 0.4}},   // hole counter-clockwise
+                 {{0.5, 0.5}, {0.5, 1.5}, {0.6, 0.5}}};  // leaves the domain, clockwise
     const std::vector<ModelWarning> warnings = model_warnings(model);
-    EXPECT_TRUE(mentions(warnings, "body 0 'box' face 2: trim loop 0 (the outer loop) runs clockwise"));
+    EXPECT_TRUE(
+        mentions(warnings, "body 0 'box' face 2: trim loop 0 (the outer loop) runs clockwise"));
     EXPECT_TRUE(mentions(warnings, "face 2: trim loop 1 (a hole) runs counter-clockwise"));
     EXPECT_TRUE(mentions(warnings, "face 2: trim loop 2 leaves the face's (u, v) domain"));
     EXPECT_EQ(warnings.size(), 3u);

@@ -38,7 +38,9 @@ Json valid_model() {
            "reversed": false}]}]})");
 }
 
-Json& broken_face(Json& model) { return model["bodies"][1]["faces"][1]; }
+Json& broken_face(Json& model) {
+    return model["bodies"][1]["faces"][1];
+}
 
 std::string error_of(const std::string& text) {
     try {
@@ -54,12 +56,14 @@ std::string error_of(const std::string& text) {
     const std::string message = error_of(text);
     for (const std::string& part : parts) {
         if (message.find(part) == std::string::npos)
-            return ::testing::AssertionFailure() << "message '" << message << "' lacks '" << part << "'";
+            return ::testing::AssertionFailure()
+                   << "message '" << message << "' lacks '" << part << "'";
     }
     return ::testing::AssertionSuccess() << message;
 }
 
-::testing::AssertionResult refused_with(const Json& model, std::initializer_list<std::string> parts) {
+::testing::AssertionResult refused_with(const Json& model,
+                                        std::initializer_list<std::string> parts) {
     return refused_with(model.dump(), parts);
 }
 
@@ -98,7 +102,8 @@ TEST(ModelJsonReader, ConvertsCentimetresMetresAndInchesToMillimetres) {
         const Face& face = model.bodies[1].faces[1];
         EXPECT_EQ(face.surface.cp(1, 1).point, (Vec3{factor, factor, factor})) << unit;
         EXPECT_EQ(face.surface.cp(1, 1).weight, 0.7071067811865476) << "weights are not lengths";
-        EXPECT_EQ(face.surface.knots_v, (std::vector<double>{0, 0, 2, 2})) << "knots are not lengths";
+        EXPECT_EQ(face.surface.knots_v, (std::vector<double>{0, 0, 2, 2}))
+            << "knots are not lengths";
         EXPECT_EQ(face.trim[0][2], (Vec2{1, 2})) << "trim loops are parameters";
     }
 }
@@ -120,7 +125,8 @@ TEST(ModelJsonReader, RefusesWrongColumnCountForKnotsAndDegree) {
 TEST(ModelJsonReader, RefusesRowsOfUnequalLength) {
     Json j = valid_model();
     broken_face(j)["control_points"][1].erase(1);
-    EXPECT_TRUE(refused_with(j, {"body 1 'dome' face 1 control_points[1]", "has 1 points but row 0 has 2"}));
+    EXPECT_TRUE(refused_with(
+        j, {"body 1 'dome' face 1 control_points[1]", "has 1 points but row 0 has 2"}));
 }
 
 TEST(ModelJsonReader, RefusesTooFewKnotsForTheDegree) {
@@ -132,13 +138,15 @@ TEST(ModelJsonReader, RefusesTooFewKnotsForTheDegree) {
 TEST(ModelJsonReader, RefusesZeroWeight) {
     Json j = valid_model();
     broken_face(j)["control_points"][1][0][3] = 0;
-    EXPECT_TRUE(refused_with(j, {"body 1 'dome' face 1 control_points[1][0][3] (w)", "weight 0 must be > 0"}));
+    EXPECT_TRUE(refused_with(
+        j, {"body 1 'dome' face 1 control_points[1][0][3] (w)", "weight 0 must be > 0"}));
 }
 
 TEST(ModelJsonReader, RefusesNegativeWeight) {
     Json j = valid_model();
     broken_face(j)["control_points"][2][1][3] = -0.5;
-    EXPECT_TRUE(refused_with(j, {"body 1 'dome' face 1 control_points[2][1][3] (w)", "weight -0.5 must be > 0"}));
+    EXPECT_TRUE(refused_with(
+        j, {"body 1 'dome' face 1 control_points[2][1][3] (w)", "weight -0.5 must be > 0"}));
 }
 
 TEST(ModelJsonReader, RefusesDecreasingKnotVector) {
@@ -179,7 +187,8 @@ TEST(ModelJsonReader, RefusesMissingBodyAndModelFields) {
 TEST(ModelJsonReader, RefusesNonNumbersWhereNumbersBelong) {
     Json text = valid_model();
     broken_face(text)["control_points"][0][1][2] = "1.0";
-    EXPECT_TRUE(refused_with(text, {"body 1 'dome' face 1 control_points[0][1][2] (z)", "must be a number, not a string"}));
+    EXPECT_TRUE(refused_with(text, {"body 1 'dome' face 1 control_points[0][1][2] (z)",
+                                    "must be a number, not a string"}));
     Json flag = valid_model();
     broken_face(flag)["knots"][1][2] = true;
     EXPECT_TRUE(refused_with(flag, {"body 1 'dome' face 1 knots[1][2]", "not a boolean"}));
@@ -188,7 +197,8 @@ TEST(ModelJsonReader, RefusesNonNumbersWhereNumbersBelong) {
     EXPECT_TRUE(refused_with(null_weight, {"control_points[2][0][3] (w)", "not null"}));
     Json degree = valid_model();
     broken_face(degree)["degree"][0] = 2.5;
-    EXPECT_TRUE(refused_with(degree, {"body 1 'dome' face 1 degree[0]", "2.5 is not a whole number"}));
+    EXPECT_TRUE(
+        refused_with(degree, {"body 1 'dome' face 1 degree[0]", "2.5 is not a whole number"}));
 }
 
 TEST(ModelJsonReader, RefusesNaNAndInfinity) {
@@ -200,15 +210,17 @@ TEST(ModelJsonReader, RefusesNaNAndInfinity) {
     std::string huge_text = valid_model().dump(2);
     huge_text.replace(huge_text.find("0.7071067811865476"), 18, "1e999");
     const std::size_t at = huge_text.find("1e999");
-    const auto line = 1 + std::count(huge_text.begin(), huge_text.begin() + static_cast<long>(at), '\n');
-    EXPECT_TRUE(refused_with(huge_text, {"part.json: line " + std::to_string(line) + ", column", "1e999",
-                                         "not a finite number"}));
+    const auto line =
+        1 + std::count(huge_text.begin(), huge_text.begin() + static_cast<long>(at), '\n');
+    EXPECT_TRUE(refused_with(huge_text, {"part.json: line " + std::to_string(line) + ", column",
+                                         "1e999", "not a finite number"}));
 }
 
 TEST(ModelJsonReader, RefusesTruncatedFileNamingThePosition) {
     const std::string text = valid_model().dump(2);
-    EXPECT_TRUE(refused_with(text.substr(0, text.size() / 2),
-                             {"part.json: not valid JSON (the file is truncated)", "line ", "column"}));
+    EXPECT_TRUE(
+        refused_with(text.substr(0, text.size() / 2),
+                     {"part.json: not valid JSON (the file is truncated)", "line ", "column"}));
 }
 
 TEST(ModelJsonReader, RefusesEmptyFileAndEmptyModel) {
@@ -237,10 +249,12 @@ TEST(ModelJsonReader, RefusesWrongFormatVersionAndUnits) {
 TEST(ModelJsonReader, RefusesMalformedTrimLoops) {
     Json short_loop = valid_model();
     broken_face(short_loop)["trim"][0] = {{0, 0}, {1, 0}};
-    EXPECT_TRUE(refused_with(short_loop, {"body 1 'dome' face 1 trim[0]", "2 points; a loop needs at least 3"}));
+    EXPECT_TRUE(refused_with(
+        short_loop, {"body 1 'dome' face 1 trim[0]", "2 points; a loop needs at least 3"}));
     Json text_point = valid_model();
     broken_face(text_point)["trim"][0][2][1] = "2";
-    EXPECT_TRUE(refused_with(text_point, {"body 1 'dome' face 1 trim[0][2][1] (v)", "must be a number"}));
+    EXPECT_TRUE(
+        refused_with(text_point, {"body 1 'dome' face 1 trim[0][2][1] (v)", "must be a number"}));
     Json three_d = valid_model();
     broken_face(three_d)["trim"][0][1] = {1, 0, 0};
     EXPECT_TRUE(refused_with(three_d, {"body 1 'dome' face 1 trim[0][1]", "must be [u, v]"}));
@@ -261,6 +275,13 @@ TEST(ModelJsonReader, RefusesUnknownFieldsInsteadOfIgnoringATypo) {
     EXPECT_TRUE(refused_with(top, {"part.json: unit: unknown field in the model"}));
 }
 
+TEST(ModelJsonReader, RefusesAFieldGivenTwiceInsteadOfPickingOne) {
+    std::string text = valid_model().dump();
+    text.replace(text.find("\"reversed\":false"), 16, "\"reversed\":false,\"reversed\":true");
+    EXPECT_TRUE(
+        refused_with(text, {"part.json: the field 'reversed' appears twice in one object"}));
+}
+
 TEST(ModelJsonReader, RefusesNonBooleanReversedAndDegreeZero) {
     Json reversed = valid_model();
     broken_face(reversed)["reversed"] = 1;
@@ -274,7 +295,7 @@ TEST(ModelJsonReader, RefusesNonBooleanReversedAndDegreeZero) {
 // structure MODELS.md describes.
 TEST(ModelJsonReader, LoadsEverySharedModel) {
     const std::vector<std::pair<std::string, std::vector<std::size_t>>> expected = {
-        {"box", {6}}, {"cone", {2}}, {"cylinder", {3}}, {"sphere", {1}},
+        {"box", {6}},     {"cone", {2}},  {"cylinder", {3}},      {"sphere", {1}},
         {"step", {6, 6}}, {"torus", {1}}, {"two_spheres", {1, 1}}};
     for (const auto& [name, faces_per_body] : expected) {
         const std::string path = std::string(LAMINA_SHARED_DIR) + "/models/" + name + ".json";

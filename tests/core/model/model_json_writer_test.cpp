@@ -4,11 +4,11 @@
 // control-point row on a line, and values it cannot write are refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <numbers>
-#include <algorithm>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -27,13 +27,17 @@ Model awkward_model() {
     s.knots_v = {-0.0, -0.0, 0.1, 0.1};
     s.rows = 4;
     s.cols = 2;
-    const double values[] = {0.1, 1.0 / 3, -0.0, 5e-324, 1e300, std::numbers::pi, -2.5e-10, 123456789.123456789};
+    const double values[] = {0.1,   1.0 / 3,          -0.0,     5e-324,
+                             1e300, std::numbers::pi, -2.5e-10, 123456789.123456789};
     for (int k = 0; k < 8; ++k) {
         const double a = values[k];
         const double b = values[(k + 3) % 8];
         s.control_points.push_back({{a, b, -a}, std::nextafter(1.0, 2.0) * (k + 1) / 7});
     }
-    Face face{s, {{{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.1}, {1.0 / 3, 0.05}}, {{0.2, 0.01}, {0.3, 0.02}, {0.25, 0.03}}}, true};
+    Face face{s,
+              {{{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.1}, {1.0 / 3, 0.05}},
+               {{0.2, 0.01}, {0.3, 0.02}, {0.25, 0.03}}},
+              true};
     Model model;
     model.bodies.push_back({"a \"quoted\" name \\ with ü", {face, face}});
     model.bodies.push_back({"second", {face}});
@@ -93,7 +97,8 @@ TEST(ModelJsonWriter, RefusesNaNAndInfinityNamingTheFace) {
         write_model_json(model);
         FAIL() << "a NaN weight was written";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("body 1 'second' face 0 control point w"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("body 1 'second' face 0 control point w"),
+                  std::string::npos)
             << e.what();
     }
     model = awkward_model();

@@ -17,29 +17,38 @@ std::string example_path(const std::string& name) {
     return std::string(LAMINA_SOURCE_DIR) + "/examples/models/" + name + ".json";
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 TEST(CommandInspect, ReportsBodiesFacesAndPatchCountsAndExitsZero) {
     const test::RunResult r = run_lamina("inspect " + quoted(example_path("sphere")));
     EXPECT_EQ(r.exit_status, 0) << r.err;
     EXPECT_EQ(r.err, "");
     EXPECT_TRUE(contains(r.out, "1 body, 1 face")) << r.out;
-    EXPECT_TRUE(contains(r.out, "body 0 'sphere': 1 face, bounds x [-20, 20]  y [-20, 20]  z [0, 40]")) << r.out;
-    EXPECT_TRUE(contains(r.out, "face 0: degree 2x2, control net 9x5, 8 Bezier patches, not reversed, untrimmed")) << r.out;
+    EXPECT_TRUE(
+        contains(r.out, "body 0 'sphere': 1 face, bounds x [-20, 20]  y [-20, 20]  z [0, 40]"))
+        << r.out;
+    EXPECT_TRUE(contains(
+        r.out, "face 0: degree 2x2, control net 9x5, 8 Bezier patches, not reversed, untrimmed"))
+        << r.out;
     EXPECT_TRUE(contains(r.out, "Bezier patches: 8\n")) << r.out;
-    EXPECT_TRUE(contains(r.out, "tiny patches at tolerance 0.02 mm, layer height 0.2 mm: ")) << r.out;
+    EXPECT_TRUE(contains(r.out, "tiny patches at tolerance 0.02 mm, layer height 0.2 mm: "))
+        << r.out;
     EXPECT_TRUE(contains(r.out, "warnings: none")) << r.out;
 }
 
 TEST(CommandInspect, WarnsThatOverlappingBodiesPrintAsTheirUnion) {
     const test::RunResult r = run_lamina("inspect " + quoted(example_path("two_spheres")));
     EXPECT_EQ(r.exit_status, 0) << r.err;
-    EXPECT_TRUE(contains(r.out, "warning: bodies 0 'left' and 1 'right' overlap (by bounds)")) << r.out;
+    EXPECT_TRUE(contains(r.out, "warning: bodies 0 'left' and 1 'right' overlap (by bounds)"))
+        << r.out;
 }
 
 TEST(CommandInspect, JsonReportCountsMoreTinyPatchesAtAFinerTolerance) {
     const auto report = [](const std::string& tolerance) {
-        const test::RunResult r = run_lamina("inspect " + quoted(example_path("torus")) + " --json --tolerance " + tolerance);
+        const test::RunResult r = run_lamina("inspect " + quoted(example_path("torus")) +
+                                             " --json --tolerance " + tolerance);
         EXPECT_EQ(r.exit_status, 0) << r.err;
         return nlohmann::json::parse(r.out);
     };
@@ -64,8 +73,9 @@ TEST(CommandInspect, BrokenModelExitsTwoNamingBodyFaceAndField) {
     const test::RunResult r = run_lamina("inspect " + quoted(path));
     EXPECT_EQ(r.exit_status, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, "lamina inspect: " + path +
-                         ": body 0 'sphere' face 0 control_points[0][1][3] (w): weight -1 must be > 0\n");
+    EXPECT_EQ(r.err,
+              "lamina inspect: " + path +
+                  ": body 0 'sphere' face 0 control_points[0][1][3] (w): weight -1 must be > 0\n");
 }
 
 TEST(CommandInspect, TruncatedModelExitsTwo) {
@@ -85,10 +95,12 @@ TEST(CommandInspect, MissingFileExitsTwo) {
 
 TEST(CommandInspect, BadUsageExitsTwo) {
     EXPECT_EQ(run_lamina("inspect").exit_status, 2);
-    const test::RunResult negative = run_lamina("inspect " + quoted(example_path("box")) + " --layer-height 0");
+    const test::RunResult negative =
+        run_lamina("inspect " + quoted(example_path("box")) + " --layer-height 0");
     EXPECT_EQ(negative.exit_status, 2);
     EXPECT_TRUE(contains(negative.err, "--layer-height must be greater than 0")) << negative.err;
-    EXPECT_EQ(run_lamina("inspect " + quoted(example_path("box")) + " --tolerance abc").exit_status, 2);
+    EXPECT_EQ(run_lamina("inspect " + quoted(example_path("box")) + " --tolerance abc").exit_status,
+              2);
 }
 
 }  // namespace

@@ -14,11 +14,12 @@ namespace lamina {
 namespace {
 
 class ModelLoader : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         directory_ = std::filesystem::temp_directory_path() /
-                     ("lamina_model_loader_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                      "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                     ("lamina_model_loader_" +
+                      std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::create_directories(directory_);
     }
     void TearDown() override { std::filesystem::remove_all(directory_); }
@@ -42,20 +43,24 @@ protected:
 };
 
 TEST_F(ModelLoader, LoadsTheCommittedExampleJson) {
-    const Model model = load_model_file(std::string(LAMINA_SOURCE_DIR) + "/examples/models/two_spheres.json");
+    const Model model =
+        load_model_file(std::string(LAMINA_SOURCE_DIR) + "/examples/models/two_spheres.json");
     ASSERT_EQ(model.bodies.size(), 2u);
     EXPECT_EQ(model.bodies[1].name, "right");
 }
 
 TEST_F(ModelLoader, ExtensionIsCaseInsensitive) {
-    const std::string text = "{\"format\": \"lamina-nurbs\", \"version\": 1, \"units\": \"mm\", \"bodies\": []}";
+    const std::string text =
+        "{\"format\": \"lamina-nurbs\", \"version\": 1, \"units\": \"mm\", \"bodies\": []}";
     const std::string path = write("part.JSON", text);
-    EXPECT_NE(error_of(path).find(path + ": bodies: is empty"), std::string::npos) << error_of(path);
+    EXPECT_NE(error_of(path).find(path + ": bodies: is empty"), std::string::npos)
+        << error_of(path);
 }
 
 TEST_F(ModelLoader, ReaderErrorsStartWithThePath) {
     const std::string path = write("broken.json", "{\"format\": \"lamina-nurbs\", \"version\": 1,");
-    EXPECT_EQ(error_of(path).rfind(path + ": not valid JSON (the file is truncated)", 0), 0u) << error_of(path);
+    EXPECT_EQ(error_of(path).rfind(path + ": not valid JSON (the file is truncated)", 0), 0u)
+        << error_of(path);
 }
 
 TEST_F(ModelLoader, MissingFileNamesThePathAndReason) {
@@ -73,13 +78,17 @@ TEST_F(ModelLoader, StepAndIgesSayTheImporterIsNotBuilt) {
 #endif
 
 TEST_F(ModelLoader, KnowsWhichFilesAreModels) {
-    for (const char* name : {"a.json", "b.STEP", "c.stp", "d.iges", "e.igs", "f.stl"}) EXPECT_TRUE(is_model_file(name)) << name;
-    for (const char* name : {"a.gcode", "b.obj", "json", "c.json.bak"}) EXPECT_FALSE(is_model_file(name)) << name;
+    for (const char* name : {"a.json", "b.STEP", "c.stp", "d.iges", "e.igs", "f.stl"})
+        EXPECT_TRUE(is_model_file(name)) << name;
+    for (const char* name : {"a.gcode", "b.obj", "json", "c.json.bak"})
+        EXPECT_FALSE(is_model_file(name)) << name;
 }
 
 TEST_F(ModelLoader, UnknownExtensionListsTheKnownOnes) {
     const std::string path = write("part.obj", "v 0 0 0\n");
-    EXPECT_NE(error_of(path).find("unknown model file type '.obj' (expected .json"), std::string::npos) << error_of(path);
+    EXPECT_NE(error_of(path).find("unknown model file type '.obj' (expected .json"),
+              std::string::npos)
+        << error_of(path);
 }
 
 }  // namespace

@@ -8,7 +8,9 @@
 namespace lamina::test {
 namespace {
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 std::string show(double a, double b) {
     std::ostringstream out;
@@ -17,10 +19,14 @@ std::string show(double a, double b) {
     return out.str();
 }
 
-std::string compare_numbers(const std::vector<double>& a, const std::vector<double>& b, const std::string& what) {
-    if (a.size() != b.size()) return what + ": " + std::to_string(a.size()) + " vs " + std::to_string(b.size()) + " values";
+std::string compare_numbers(const std::vector<double>& a, const std::vector<double>& b,
+                            const std::string& what) {
+    if (a.size() != b.size())
+        return what + ": " + std::to_string(a.size()) + " vs " + std::to_string(b.size()) +
+               " values";
     for (std::size_t i = 0; i < a.size(); ++i) {
-        if (!same_bits(a[i], b[i])) return what + "[" + std::to_string(i) + "]: " + show(a[i], b[i]);
+        if (!same_bits(a[i], b[i]))
+            return what + "[" + std::to_string(i) + "]: " + show(a[i], b[i]);
     }
     return "";
 }
@@ -33,13 +39,16 @@ std::string compare_faces(const Face& a, const Face& b, const std::string& where
     if (a.reversed != b.reversed) return where + ": reversed differs";
     if (auto d = compare_numbers(s.knots_u, t.knots_u, where + " knots_u"); !d.empty()) return d;
     if (auto d = compare_numbers(s.knots_v, t.knots_v, where + " knots_v"); !d.empty()) return d;
-    if (s.control_points.size() != t.control_points.size()) return where + ": control point counts differ";
+    if (s.control_points.size() != t.control_points.size())
+        return where + ": control point counts differ";
     for (std::size_t k = 0; k < s.control_points.size(); ++k) {
         const WeightedPoint& p = s.control_points[k];
         const WeightedPoint& q = t.control_points[k];
         const std::vector<double> x{p.point.x, p.point.y, p.point.z, p.weight};
         const std::vector<double> y{q.point.x, q.point.y, q.point.z, q.weight};
-        if (auto d = compare_numbers(x, y, where + " control point " + std::to_string(k) + " (x, y, z, w)"); !d.empty())
+        if (auto d = compare_numbers(
+                x, y, where + " control point " + std::to_string(k) + " (x, y, z, w)");
+            !d.empty())
             return d;
     }
     if (a.trim.size() != b.trim.size()) return where + ": trim loop counts differ";
@@ -47,7 +56,10 @@ std::string compare_faces(const Face& a, const Face& b, const std::string& where
         std::vector<double> x, y;
         for (Vec2 p : a.trim[k]) x.insert(x.end(), {p.x, p.y});
         for (Vec2 p : b.trim[k]) y.insert(y.end(), {p.x, p.y});
-        if (auto d = compare_numbers(x, y, where + " trim loop " + std::to_string(k) + " (u, v, …)"); !d.empty()) return d;
+        if (auto d =
+                compare_numbers(x, y, where + " trim loop " + std::to_string(k) + " (u, v, …)");
+            !d.empty())
+            return d;
     }
     return "";
 }
@@ -60,9 +72,11 @@ std::string first_difference(const Model& a, const Model& b) {
     for (std::size_t i = 0; i < a.bodies.size(); ++i) {
         const std::string where = "body " + std::to_string(i);
         if (a.bodies[i].name != b.bodies[i].name) return where + ": names differ";
-        if (a.bodies[i].faces.size() != b.bodies[i].faces.size()) return where + ": face counts differ";
+        if (a.bodies[i].faces.size() != b.bodies[i].faces.size())
+            return where + ": face counts differ";
         for (std::size_t f = 0; f < a.bodies[i].faces.size(); ++f) {
-            const std::string d = compare_faces(a.bodies[i].faces[f], b.bodies[i].faces[f], where + " face " + std::to_string(f));
+            const std::string d = compare_faces(a.bodies[i].faces[f], b.bodies[i].faces[f],
+                                                where + " face " + std::to_string(f));
             if (!d.empty()) return d;
         }
     }

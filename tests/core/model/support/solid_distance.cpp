@@ -32,7 +32,8 @@ ImplicitSolid cone_solid(Vec3 base_center, double base_radius, double height) {
     return [=](Vec3 p) {
         const Vec3 q = p - base_center;
         // Distance to the lateral surface's plane through the axis, signed.
-        const double lateral = (std::hypot(q.x, q.y) - base_radius * (1 - q.z / height)) * height / slant;
+        const double lateral =
+            (std::hypot(q.x, q.y) - base_radius * (1 - q.z / height)) * height / slant;
         return std::max({lateral, -q.z, q.z - height});
     };
 }
@@ -45,7 +46,8 @@ ImplicitSolid cylinder_x_solid(double x0, double x1, double y, double z, double 
 
 ImplicitSolid box_solid(Vec3 min, Vec3 max) {
     return [=](Vec3 p) {
-        return std::max({min.x - p.x, p.x - max.x, min.y - p.y, p.y - max.y, min.z - p.z, p.z - max.z});
+        return std::max(
+            {min.x - p.x, p.x - max.x, min.y - p.y, p.y - max.y, min.z - p.z, p.z - max.z});
     };
 }
 
@@ -85,7 +87,8 @@ std::vector<double> sample_parameters(const std::vector<double>& knots, int degr
     const std::vector<double> breaks = distinct_knots(knots, degree, count);
     std::vector<double> values;
     for (std::size_t k = 0; k + 1 < breaks.size(); ++k) {
-        for (int m = 0; m < 8; ++m) values.push_back(breaks[k] + (breaks[k + 1] - breaks[k]) * m / 8);
+        for (int m = 0; m < 8; ++m)
+            values.push_back(breaks[k] + (breaks[k + 1] - breaks[k]) * m / 8);
     }
     values.push_back(breaks.back());
     return values;
@@ -97,7 +100,8 @@ Box3 sampled_bounds(const Body& body) {
     for (const Face& face : body.faces) {
         const NurbsSurface& s = face.surface;
         for (double u : sample_parameters(s.knots_u, s.degree_u, s.rows)) {
-            for (double v : sample_parameters(s.knots_v, s.degree_v, s.cols)) box.add(evaluate_point(s, u, v));
+            for (double v : sample_parameters(s.knots_v, s.degree_v, s.cols))
+                box.add(evaluate_point(s, u, v));
         }
     }
     return box;

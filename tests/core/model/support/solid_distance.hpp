@@ -25,8 +25,8 @@ ImplicitSolid union_solid(ImplicitSolid a, ImplicitSolid b);
 struct SurfaceCheck {
     double max_residual = 0;  // largest |f(p)| over the samples
     int samples = 0;
-    int wrong_normals = 0;     // samples where f(p + εn) <= 0 or f(p − εn) >= 0
-    std::string first_wrong;   // where the first wrong normal was found
+    int wrong_normals = 0;    // samples where f(p + εn) <= 0 or f(p − εn) >= 0
+    std::string first_wrong;  // where the first wrong normal was found
 };
 
 // Samples every face on an n × n grid of interior parameters; n = 12.

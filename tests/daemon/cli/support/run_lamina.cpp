@@ -27,13 +27,14 @@ std::string read_text_file(const std::filesystem::path& path) {
 RunResult run_lamina(const std::string& arguments) {
     const TemporaryDirectory scratch;
     const std::filesystem::path err_file = scratch.path() / "stderr";
-    const std::string command = quoted(std::string(LAMINA_BINARY_DIR) + "/daemon/cli/lamina") + " " +
-                                arguments + " 2>" + quoted(err_file.string());
+    const std::string command = quoted(std::string(LAMINA_BINARY_DIR) + "/daemon/cli/lamina") +
+                                " " + arguments + " 2>" + quoted(err_file.string());
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) throw std::runtime_error("popen failed for: " + command);
     RunResult result;
     char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) result.out.append(buffer, n);
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+        result.out.append(buffer, n);
     const int status = pclose(pipe);
     result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     result.err = read_text_file(err_file);

@@ -21,7 +21,7 @@ std::string quoted(const std::string& word);
 
 // A fresh directory, removed when the object goes.
 class TemporaryDirectory {
-public:
+  public:
     TemporaryDirectory();
     ~TemporaryDirectory();
     TemporaryDirectory(const TemporaryDirectory&) = delete;
@@ -29,7 +29,7 @@ public:
     std::filesystem::path path() const { return path_; }
     std::string write(const std::string& name, const std::string& text) const;
 
-private:
+  private:
     std::filesystem::path path_;
 };
 
