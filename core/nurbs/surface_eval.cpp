@@ -49,6 +49,7 @@ Vec3 evaluate_point(const NurbsSurface& surface, double u, double v) {
 }
 
 Vec3 unit_normal(const NurbsSurface& surface, double u, double v) {
+    check_surface_shape(surface);  // before reading the domain from the knots
     return detail::unit_normal_near(
         [&surface](double a, double b) { return evaluate(surface, a, b); }, u, v, surface.u_min(),
         surface.u_max(), surface.v_min(), surface.v_max());
