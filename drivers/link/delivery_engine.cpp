@@ -251,11 +251,16 @@ std::string DeliveryEngine::body_of(long long n) const {
     return framed.substr(space + 1, star - space - 1);
 }
 
-std::optional<long long> DeliveryEngine::first_in_flight_m105() const {
+// The newest M105 in flight. An `ok T:` answers one of them; if an earlier
+// probe's answer was lost, crediting the newest is the only choice that
+// cannot leave a probe in flight forever (at worst one line is credited
+// early, which the next deadline repairs).
+std::optional<long long> DeliveryEngine::newest_in_flight_m105() const {
+    std::optional<long long> newest;
     for (const InFlightLine& line : window_.in_flight()) {
-        if (command_word(body_of(line.n)) == "M105") return line.n;
+        if (command_word(body_of(line.n)) == "M105") newest = line.n;
     }
-    return std::nullopt;
+    return newest;
 }
 
 bool DeliveryEngine::probe_in_flight() const {
@@ -322,7 +327,7 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
         return;
     }
     if (ok.temperatures) {
-        if (const auto m105 = first_in_flight_m105()) {  // an M105's answer: all before it got through
+        if (const auto m105 = newest_in_flight_m105()) {  // an M105's answer: all before it got through
             acknowledge_through(*m105, now);
             return;
         }

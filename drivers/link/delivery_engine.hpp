@@ -135,7 +135,7 @@ private:
     void handle_temperatures(const Temperatures& temperatures, TimePoint now);
     void take_resend_ok(TimePoint now);
     void stop_resend_wait();
-    std::optional<long long> first_in_flight_m105() const;
+    std::optional<long long> newest_in_flight_m105() const;
     bool probe_in_flight() const;
     std::string body_of(long long n) const;
 

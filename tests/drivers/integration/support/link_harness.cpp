@@ -2,6 +2,9 @@
 // harness's thread; the recording transport wraps the real serial transport.
 #include "tests/drivers/integration/support/link_harness.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+
 #include "drivers/transport/serial_port.hpp"
 
 namespace lamina::testing {
@@ -51,6 +54,9 @@ LinkHarness::LinkHarness(MockOptions mock_options, link::LinkOptions link_option
         std::lock_guard lock(mutex_);
         replies_.push_back({Clock::now(), line, false});
     };
+    if (std::getenv("LAMINA_LINK_DEBUG")) {  // the link's own log on stderr, for debugging a test
+        callbacks.log = [](const std::string& message) { std::fprintf(stderr, "link: %s\n", message.c_str()); };
+    }
     link_ = std::make_unique<link::PrinterLink>(io_, std::move(link_options), std::move(callbacks));
     thread_ = std::thread([this] { io_.run(); });
 }
