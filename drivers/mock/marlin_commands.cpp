@@ -127,6 +127,7 @@ void MarlinFirmware::begin_command(Execution& e, double now) {
 
 bool MarlinFirmware::try_finish(Execution& e, double now) {
     if (now < e.busy_until) return false;
+    if (e.wait != Wait::none && e.wait != Wait::planner_slot) planner_.expect_pause();
     switch (e.wait) {
     case Wait::none:
         return true;

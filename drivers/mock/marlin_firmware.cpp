@@ -28,6 +28,7 @@ void MarlinFirmware::power_on(double now) {
     last_n_ = 0;
     ring_.clear();
     executing_.reset();
+    underruns_before_boot_ += planner_.underruns();
     planner_ = MotionPlanner(config_.planner_moves);
     heaters_.hotend.target = 0;
     heaters_.bed.target = 0;

@@ -67,6 +67,7 @@ public:
     const MotionPlanner& planner() const { return planner_; }
     const Heaters& heaters() const { return heaters_; }
     long long overflowed_bytes() const { return overflowed_bytes_; }
+    long long planner_underruns() const { return underruns_before_boot_ + planner_.underruns(); }
 
 private:
     struct QueuedCommand {
@@ -127,6 +128,7 @@ private:
     std::deque<QueuedCommand> ring_;  // front() is the executing command, if any
     std::optional<Execution> executing_;
     MotionPlanner planner_;
+    long long underruns_before_boot_ = 0;
     Heaters heaters_;
     double autoreport_interval_ = 0;
     double next_autoreport_ = 0;

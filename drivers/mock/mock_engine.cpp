@@ -164,6 +164,14 @@ void MockEngine::tick() {
     if (stopped_ || vanishing_) return;
     flush_replies(now);
     schedule();
+    std::lock_guard lock(log_mutex_);
+    stats_.planner_underruns = firmware_.planner_underruns();
+    stats_.rx_overflow_bytes = firmware_.overflowed_bytes();
+}
+
+MockStats MockEngine::stats() const {
+    std::lock_guard lock(log_mutex_);
+    return stats_;
 }
 
 void MockEngine::schedule() {
@@ -292,6 +300,8 @@ void MockEngine::append_log(const MockLogEntry& entry) {
     {
         std::lock_guard lock(log_mutex_);
         log_.push_back(entry);
+        if (entry.is_fault()) ++stats_.faults_logged;
+        else ++stats_.commands_executed;
     }
     if (log_callback_) log_callback_(entry);
 }

@@ -35,6 +35,7 @@ public:
     const std::string& pty_path() const { return slave_path_; }
     std::vector<MockLogEntry> log() const;
     void on_log(std::function<void(const MockLogEntry&)> callback);
+    MockStats stats() const;
 
 private:
     using Clock = std::chrono::steady_clock;
@@ -99,6 +100,7 @@ private:
 
     mutable std::mutex log_mutex_;
     std::vector<MockLogEntry> log_;
+    MockStats stats_;
     std::function<void(const MockLogEntry&)> log_callback_;
 };
 

@@ -53,6 +53,7 @@ void MockPrinter::write_log_jsonl(std::ostream& out) const {
 
 void MockPrinter::on_log(std::function<void(const MockLogEntry&)> callback) { engine_->on_log(std::move(callback)); }
 void MockPrinter::stop() { engine_->stop(); }
+MockStats MockPrinter::stats() const { return engine_->stats(); }
 
 MockPrinterThread::MockPrinterThread(MockOptions options) : options_(std::move(options)) {}
 
@@ -88,6 +89,8 @@ std::vector<MockLogEntry> MockPrinterThread::executed() const {
         if (!entry.is_fault()) commands.push_back(std::move(entry));
     return commands;
 }
+
+MockStats MockPrinterThread::stats() const { return printer_ ? printer_->stats() : MockStats{}; }
 
 bool MockPrinterThread::wait_until(const std::function<bool(const std::vector<MockLogEntry>&)>& done,
                                    std::chrono::milliseconds timeout) const {

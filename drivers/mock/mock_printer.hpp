@@ -50,6 +50,14 @@ struct MockLogEntry {
     bool is_fault() const { return !fault.empty(); }
 };
 
+// Counters for benchmarks and tests.
+struct MockStats {
+    long long commands_executed = 0;
+    long long faults_logged = 0;      // rx_overflow included
+    long long planner_underruns = 0;  // the planner ran dry between two moves (a pause in the print)
+    long long rx_overflow_bytes = 0;  // dropped because the host overran the receive buffer
+};
+
 // `{"n": 17, "cmd": "G1 X10", "t": 1.234}` or `{"fault": "rx_flip", "at": 17}`.
 std::string to_json_line(const MockLogEntry& entry);
 
@@ -72,6 +80,7 @@ public:
     void write_log_jsonl(std::ostream& out) const;
     // Called on the io_context thread for every new log entry.
     void on_log(std::function<void(const MockLogEntry&)> callback);
+    MockStats stats() const;  // safe from any thread
     // Stops serving and closes the pty (on the io_context thread).
     void stop();
 
@@ -96,6 +105,7 @@ public:
                     std::chrono::milliseconds timeout) const;
     // The commands executed so far (entries that are not faults), in order.
     std::vector<MockLogEntry> executed() const;
+    MockStats stats() const;
 
 private:
     MockOptions options_;

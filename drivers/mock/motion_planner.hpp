@@ -41,6 +41,8 @@ public:
     double add_move(const GcodeWords& words, double now);
     void set_position(const GcodeWords& words);  // G92
     void home();                                 // G28: all axes to 0
+    // The next gap is intended (M400, G4, M109…): not counted as an underrun.
+    void expect_pause() { any_move_ = false; }
     void set_absolute_xyz(bool absolute) { absolute_xyz_ = absolute; }
     void set_absolute_e(bool absolute) { absolute_e_ = absolute; }
     const AxisPosition& position() const { return position_; }

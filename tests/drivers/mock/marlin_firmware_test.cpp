@@ -178,6 +178,19 @@ TEST(MarlinFirmware, PlannerFullBlocksTheNextMoveUntilASlotFrees) {
     EXPECT_EQ(h.count("ok"), 17);
 }
 
+TEST(MarlinFirmware, CountsPlannerUnderrunsButNotIntendedPauses) {
+    FirmwareHarness h;
+    h.boot();
+    h.line(1, "G1 X60 F3600");  // 1 s
+    h.run_until(2.0);
+    h.line(2, "G1 X0");  // the planner had run dry: a starved print
+    EXPECT_EQ(h.firmware.planner_underruns(), 1);
+    h.line(3, "M400");
+    h.run_until(5.0);
+    h.line(4, "G1 X60");  // after M400 the pause was asked for
+    EXPECT_EQ(h.firmware.planner_underruns(), 1);
+}
+
 TEST(MarlinFirmware, BusyKeepaliveEveryTwoSecondsWhileBlocked) {
     FirmwareHarness h;
     h.boot();

@@ -111,6 +111,7 @@ TEST(MockPrinter, M112OvertakesFullBuffers) {
     ASSERT_FALSE(replies.empty());
     EXPECT_EQ(replies.back(), "Error:Printer halted. kill() called!");
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
+    EXPECT_GT(mock.stats().rx_overflow_bytes, 0);  // 20 lines overran the 128-byte buffer
 }
 
 TEST(MockPrinter, VanishingClosesThePortUnderTheHost) {
