@@ -22,7 +22,7 @@ DiscoveryReport discover_ports() {
     report.usb_available = !devices.empty();
     if (!report.usb_available) {
         report.fallback_reason = why_not;
-        driver_log("USB discovery unavailable (" + why_not + "): listing serial ports only");
+        driver_log("USB discovery unavailable: " + why_not + "; listing serial ports only");
     }
     report.ports = match_ports(ports, devices);
     report.boards_without_port = boards_without_port(report.ports, devices);
