@@ -84,6 +84,8 @@ const std::map<std::string, KeyInfo>& keys() {
                                 "no_ok_after_resend  omit the ok that Marlin sends after \"Resend: N\""}},
         {"advanced_ok", {[](FaultSpec& s, K k, O v) { flag(k, v); s.advanced_ok = true; },
                          "advanced_ok     answer `ok N<line> P<planner free> B<buffer free>`"}},
+        {"no_timeouts", {[](FaultSpec& s, K k, O v) { s.no_timeouts_ms = static_cast<double>(integer(k, v, 1)); },
+                         "no_timeouts=MS  send \"wait\" after MS ms (simulated) with no command to run (Marlin NO_TIMEOUTS)"}},
         {"reset_at", {[](FaultSpec& s, K k, O v) { s.reset_at = integer(k, v, 0); },
                       "reset_at=N      when line N arrives: reboot (start banner, line counter 0, N lost)"}},
         {"vanish_at", {[](FaultSpec& s, K k, O v) { s.vanish_at = integer(k, v, 0); },

@@ -36,6 +36,7 @@ struct FaultSpec {
     int resend_repeat = 1;           // each "Resend: N" sent this many times (Repetier style)
     bool no_ok_after_resend = false; // omit the "ok" after "Resend: N"
     bool advanced_ok = false;        // `ok N<n> P<planner free> B<ring free>`
+    double no_timeouts_ms = 0;       // Marlin's NO_TIMEOUTS: "wait" after this long with nothing to do
     // At the first arrival of the numbered line with this N:
     std::optional<long long> reset_at;    // reboot (banner, line counter cleared; the line is lost)
     std::optional<long long> vanish_at;   // close the pty master: the host sees a hang-up

@@ -156,9 +156,9 @@ bool MarlinFirmware::try_finish(Execution& e, double now) {
 }
 
 void MarlinFirmware::finish(double now) {
-    (void)now;
     Execution done = std::move(*executing_);
     executing_.reset();
+    last_activity_ = now;
     if (done.send_ok) {
         std::string ok = "ok";
         if (config_.advanced_ok) {

@@ -33,6 +33,7 @@ void MarlinFirmware::power_on(double now) {
     heaters_.hotend.target = 0;
     heaters_.bed.target = 0;
     autoreport_interval_ = 0;
+    last_activity_ = clock_;
     send("start");
     send("echo:Marlin 2.1.2.1");
     send("echo: Last Updated: 2023-07-19 | Author: (Lamina mock printer)");
@@ -72,6 +73,7 @@ void MarlinFirmware::receive(char c, double now) {
     }
     overflowing_ = false;
     rx_ring_.push_back(c);
+    last_activity_ = clock_;
 }
 
 void MarlinFirmware::run(double now) {
@@ -88,6 +90,7 @@ void MarlinFirmware::run(double now) {
             continue;
         }
         read_serial_lines(clock_);
+        if (ring_.empty()) idle_wait(clock_);
         if (ring_.empty() || halted_ || silent_ || !powered_) return;
         begin_next(clock_);
     }
@@ -99,6 +102,7 @@ double MarlinFirmware::next_wake() const {
     double wake = autoreport_interval_ > 0 ? next_autoreport_ : never;
     if (executing_) wake = std::min(wake, wake_of(*executing_));
     else if (!ring_.empty()) wake = clock_;
+    else if (config_.faults.no_timeouts_ms > 0) wake = std::min(wake, last_activity_ + config_.faults.no_timeouts_ms / 1000.0);
     return wake;
 }
 
@@ -108,6 +112,14 @@ void MarlinFirmware::autoreport(double now) {
         send(temperature_line(heaters_, ""));
         next_autoreport_ = std::max(next_autoreport_ + autoreport_interval_, now);
     }
+}
+
+void MarlinFirmware::idle_wait(double now) {
+    // Marlin with NO_TIMEOUTS: nothing queued, nothing arriving for that long.
+    const double timeout = config_.faults.no_timeouts_ms / 1000.0;
+    if (timeout <= 0 || !rx_ring_.empty() || now < last_activity_ + timeout) return;
+    send("wait");
+    last_activity_ = now;
 }
 
 void MarlinFirmware::read_serial_lines(double now) {

@@ -100,6 +100,7 @@ private:
     void send_ok(const std::string& text, const std::optional<long long>& n);
     void advance_clock(double now);
     void autoreport(double now);
+    void idle_wait(double now);
 
     // Execution (marlin_commands.cpp).
     void begin_next(double now);
@@ -130,6 +131,7 @@ private:
     MotionPlanner planner_;
     long long underruns_before_boot_ = 0;
     Heaters heaters_;
+    double last_activity_ = 0;  // for NO_TIMEOUTS "wait"
     double autoreport_interval_ = 0;
     double next_autoreport_ = 0;
 };

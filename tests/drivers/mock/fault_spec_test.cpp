@@ -26,7 +26,8 @@ TEST(FaultSpec, ParsesTheIssueExample) {
 
 TEST(FaultSpec, ParsesTheRemainingKeys) {
     FaultSpec spec = parse_fault_spec(
-        " silence_at=12 , ok_dup=0.1,ok_garble=0.2,rx_drop=0.3,rx_insert=0.4,advanced_ok,resend=0.5");
+        " silence_at=12 , ok_dup=0.1,ok_garble=0.2,rx_drop=0.3,rx_insert=0.4,advanced_ok,resend=0.5,no_timeouts=1000");
+    EXPECT_DOUBLE_EQ(spec.no_timeouts_ms, 1000);
     EXPECT_EQ(spec.silence_at, 12);
     EXPECT_DOUBLE_EQ(spec.ok_dup, 0.1);
     EXPECT_DOUBLE_EQ(spec.ok_garble, 0.2);
@@ -67,7 +68,7 @@ TEST(FaultSpec, HelpDocumentsEveryKey) {
     const std::string help = fault_spec_help();
     for (const char* key : {"seed=", "rx_flip=", "rx_drop=", "rx_insert=", "tx_flip=", "ok_drop=", "ok_dup=",
                             "ok_garble=", "busy=", "resend=", "resend_repeat=", "no_ok_after_resend",
-                            "advanced_ok", "reset_at=", "vanish_at=", "fatal_at=", "silence_at="})
+                            "advanced_ok", "no_timeouts=", "reset_at=", "vanish_at=", "fatal_at=", "silence_at="})
         EXPECT_NE(help.find(key), std::string::npos) << key;
 }
 

@@ -394,6 +394,17 @@ TEST(MarlinFirmware, BusyFaultHoldsACommandWithKeepalives) {
     EXPECT_EQ(h.take_replies(), (Lines{"echo:busy: processing", "echo:busy: processing", "ok"}));
 }
 
+TEST(MarlinFirmware, NoTimeoutsSendsWaitWhenIdle) {
+    FirmwareHarness h(with_faults("no_timeouts=1000"));
+    h.boot();
+    h.line(1, "G90");
+    EXPECT_EQ(h.take_replies(), (Lines{"ok"}));
+    h.run_until(0.99);
+    EXPECT_TRUE(h.replies.empty());
+    h.run_until(2.5);
+    EXPECT_EQ(h.take_replies(), (Lines{"wait", "wait"}));
+}
+
 Lines faults_of(const FirmwareHarness& h) {
     Lines out;
     for (const auto& f : h.faults()) out.push_back(f.fault + "@" + std::to_string(f.at));
