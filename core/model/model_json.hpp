@@ -7,10 +7,10 @@
 // ("revesed") cannot silently fall back to a default.
 //
 // Units: "mm", "cm", "m" and "in" are accepted. A model in cm, m or in is
-// converted to millimetres by multiplying every control point by the exact
-// factor (10, 1000, 25.4; weights, knots and trim loops are parameters and
-// do not change), so the returned Model always has units "mm". Any other unit
-// is refused.
+// converted to millimetres by multiplying every control point by the defined
+// factor (10, 1000, 25.4; one correctly rounded product per coordinate;
+// weights, knots and trim loops are parameters and do not change), so the
+// returned Model always has units "mm". Any other unit is refused.
 //
 // The writer prints every double in its shortest form that parses back to the
 // same bits, so write → parse gives a bit-identical Model. Layout: one
