@@ -23,7 +23,8 @@ Placement place_on_bed(const Box3& bounds, const PrintSettings& s) {
     const double h = s.layer_height_mm;
     Placement p;
     p.model_zmin = bounds.min.z;
-    p.layer_count = std::max(1, static_cast<int>(std::ceil(size.z / h - 1e-9)));
+    // As many layers as slicing planes z = zmin + (i + ½)·h inside the model.
+    p.layer_count = std::max(1, static_cast<int>(std::floor(size.z / h + 0.5 + 1e-9)));
     const double top = p.layer_count * h;
     if (size.x > s.bed_x_mm || size.y > s.bed_y_mm || top > s.max_z_mm + 1e-9) {
         throw InputError("model does not fit printer '" + s.printer_name + "': model bounds " + model +
