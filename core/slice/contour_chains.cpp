@@ -14,6 +14,8 @@ namespace {
 constexpr double merge_distance_mm = 1e-7;
 // A closed chain whose area / perimeter is below this encloses nothing (mm).
 constexpr double degenerate_width_mm = 1e-9;
+// An on-plane chain whose area / perimeter is below this fraction of τ is a touch.
+constexpr double touch_sliver_width = 1e-3;
 
 std::int64_t bucket_key(long long bx, long long by) {
     return static_cast<std::int64_t>(bx) * 73856093LL ^ static_cast<std::int64_t>(by) * 19349663LL;
@@ -40,6 +42,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
     node_of_.assign(samples.crossings.size(), -1);
     node_position_.clear();
     node_normal_.clear();
+    node_on_vertex_.clear();
     std::unordered_multimap<std::int64_t, int> buckets;
     const double bucket = 1e-6;
     for (std::size_t c = 0; c < samples.crossings.size(); ++c) {
@@ -62,10 +65,12 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
             found = static_cast<int>(node_position_.size());
             node_position_.push_back(crossing.position);
             node_normal_.push_back(crossing.normal);
+            node_on_vertex_.push_back(crossing.on_vertex);
             buckets.emplace(bucket_key(bx, by), found);
         } else {
-            node_normal_[static_cast<std::size_t>(found)] =
-                node_normal_[static_cast<std::size_t>(found)] + crossing.normal;
+            auto f = static_cast<std::size_t>(found);
+            node_normal_[f] = node_normal_[f] + crossing.normal;
+            node_on_vertex_[f] = node_on_vertex_[f] && crossing.on_vertex;
         }
         node_of_[c] = found;
     }
@@ -172,6 +177,15 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
                           (contour.closed && (contour.points.size() < 3 ||
                                               std::abs(signed_area(contour.points)) <=
                                                   degenerate_width_mm * length));
+        // A chain made only of grid points lying on the plane, enclosing a mere
+        // sliver, is the plane touching the surface along a curve (traced
+        // from both sides of it with different grids), not a contour.
+        bool on_plane_only = std::all_of(chain.nodes.begin(), chain.nodes.end(), [&](int n) {
+            return node_on_vertex_[static_cast<std::size_t>(n)];
+        });
+        if (!degenerate && on_plane_only && contour.closed &&
+            std::abs(signed_area(contour.points)) <= touch_sliver_width * tolerance * length)
+            degenerate = true;
         if (degenerate) {
             if (degenerate_points)
                 degenerate_points->insert(degenerate_points->end(), contour.points.begin(),

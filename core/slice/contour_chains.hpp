@@ -33,6 +33,7 @@ private:
     std::vector<int> node_of_;     // crossing → merged node
     std::vector<Vec2> node_position_;
     std::vector<Vec3> node_normal_;
+    std::vector<bool> node_on_vertex_;
     std::vector<std::vector<int>> adjacency_;  // node → edge ids
     std::vector<std::pair<int, int>> edges_;
     std::vector<bool> edge_used_;

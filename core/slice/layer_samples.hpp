@@ -10,15 +10,21 @@
 
 #include "core/geometry/vec.hpp"
 #include "core/slice/layer.hpp"
+#include "core/slice/patch_index.hpp"
 
 namespace lamina {
 
+// The outward unit normal is not stored but evaluated on demand from the
+// sample's tiny patch and its local (s, t) (sample_normal() in
+// patch_sampler.hpp): most samples never need it.
 struct Sample {
     Vec3 position;
-    Vec3 normal;          // outward unit normal (face.reversed applied)
     double height = 0;    // z − z_plane, snapped to 0 within 1e-9 mm
+    const TinyPatch* patch = nullptr;
+    double s = 0, t = 0;  // local parameters on patch->patch
     int body = 0;
     int face = 0;
+    bool reversed = false;  // the face's outward normal is −(Ss × St)
     bool in_plane = false;  // from a patch that lies in the plane
 };
 
@@ -29,6 +35,7 @@ struct Crossing {
     Vec3 normal;
     int body = 0;
     int face = 0;
+    bool on_vertex = false;  // lies on a grid point exactly on the plane
 };
 
 // Two crossings joined by the surface between them (one cell of a patch grid).
@@ -39,6 +46,7 @@ struct CrossingLink {
 // A tiny patch lying in the plane: its outline in the plane.
 struct InPlaneFootprint {
     int body = 0;
+    int face = 0;
     Ring outline;
 };
 

@@ -16,6 +16,7 @@
 #include "core/slice/layer_samples.hpp"
 #include "core/slice/patch_sampler.hpp"
 #include "core/slice/planar_cells.hpp"
+#include "core/slice/planar_outline.hpp"
 #include "core/slice/region_union.hpp"
 #include "core/slice/separation.hpp"
 #include "core/slice/touch_builder.hpp"
@@ -33,6 +34,7 @@ struct LayerSlicer::Engine {
 
     Engine(const PatchIndex& i, const SliceSettings& s) : index(&i), settings(s), sweep(i) {}
     Layer slice(double z, SliceDiagnostics* diagnostics);
+    std::vector<Ring> planar_outlines(const Model& model, double z, double tau);
     void slice_body(int body, double z, Layer& layer, std::vector<Ring>& loops,
                     std::vector<std::pair<int, Ring>>& body_loops,
                     std::vector<std::pair<int, Touch>>& touches, SliceDiagnostics* diagnostics);
@@ -111,6 +113,26 @@ void LayerSlicer::Engine::slice_body(int body, double z, Layer& layer, std::vect
     }
 }
 
+// One outline per in-plane face where the whole face lies in the plane,
+// else the outlines of its in-plane tiny patches.
+std::vector<Ring> LayerSlicer::Engine::planar_outlines(const Model& model, double z, double tau) {
+    std::vector<Ring> planar;
+    std::set<std::pair<int, int>> faces;
+    for (const InPlaneFootprint& footprint : samples.footprints) faces.emplace(footprint.body, footprint.face);
+    std::set<std::pair<int, int>> whole;
+    for (auto [body, face] : faces) {
+        auto outline = planar_face_outline(
+            model.bodies[static_cast<std::size_t>(body)].faces[static_cast<std::size_t>(face)], z,
+            tau);
+        if (!outline) continue;
+        whole.emplace(body, face);
+        planar.insert(planar.end(), outline->begin(), outline->end());
+    }
+    for (const InPlaneFootprint& footprint : samples.footprints)
+        if (!whole.count({footprint.body, footprint.face})) planar.push_back(footprint.outline);
+    return planar;
+}
+
 Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     const double tau = settings.tolerance_mm;
     Layer layer;
@@ -140,8 +162,7 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     std::vector<std::pair<int, Touch>> touches;
     for (int body : bodies) slice_body(body, z, layer, loops, body_loops, touches, diagnostics);
 
-    std::vector<Ring> planar;
-    for (const InPlaneFootprint& footprint : samples.footprints) planar.push_back(footprint.outline);
+    std::vector<Ring> planar = planar_outlines(model, z, tau);
     layer.regions = union_regions(loops, planar);
     // A touch strictly inside another body's material is inside the union: not a touch.
     for (auto& [body, touch] : touches) {

@@ -17,10 +17,6 @@ namespace {
 constexpr double spacing_factor = 0.45;
 // A piece is sampled directly once its grid has at most this many points a side.
 constexpr int max_piece_grid = 9;
-// A piece wholly on one side of the plane with a grid larger than this is
-// sampled along its border only (a face nearly parallel to the plane would
-// otherwise cost its whole area / τ²).
-constexpr int max_one_sided_grid = 64;
 constexpr int max_split_depth = 48;
 constexpr int max_root_iterations = 60;
 
@@ -83,8 +79,9 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
         int ns = 0, nt = 0;
         grid_resolution(piece, spacing_factor * tau_, ns, nt);
         bool one_sided = low > on_plane_epsilon_mm || high < -on_plane_epsilon_mm;
-        if (one_sided && std::max(ns, nt) > max_one_sided_grid) {
-            sample_border(piece, ns, nt, out);
+        if (one_sided) {
+            // No crossing can lie in it: its samples only name WEAK cells.
+            sample_border(piece, out);
             continue;
         }
         if (std::max(ns, nt) > max_piece_grid && level < max_split_depth) {
@@ -99,14 +96,24 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
     }
 }
 
+Vec3 sample_normal(const Sample& sample) {
+    Vec3 point, normal;
+    patch_point_and_normal(sample.patch->patch, sample.s, sample.t, point, normal);
+    double length = norm(normal);
+    normal = length > 1e-14 ? normal / length : unit_normal(sample.patch->patch, sample.s, sample.t);
+    return sample.reversed ? -normal : normal;
+}
+
 void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
                               double height, bool in_plane, LayerSamples& out) {
-    Vec3 point, normal;
-    patch_point_and_normal(piece, s, t, point, normal);
-    double length = norm(normal);
-    normal = length > 1e-14 ? normal / length : unit_normal(piece, s, t);
-    if (face_->reversed) normal = -normal;
-    out.samples.push_back(Sample{position, normal, height, tiny_->body, tiny_->face, in_plane});
+    // (s, t) on the piece → on the tiny patch, through the face's (u, v).
+    const ParamRect& whole = tiny_->patch.domain;
+    double u = piece.domain.u_at(s), v = piece.domain.v_at(t);
+    double ts = whole.u1 > whole.u0 ? (u - whole.u0) / (whole.u1 - whole.u0) : s;
+    double tt = whole.v1 > whole.v0 ? (v - whole.v0) / (whole.v1 - whole.v0) : t;
+    out.samples.push_back(Sample{position, height, tiny_, std::clamp(ts, 0.0, 1.0),
+                                 std::clamp(tt, 0.0, 1.0), tiny_->body, tiny_->face,
+                                 face_->reversed, in_plane});
 }
 
 int PatchSampler::add_crossing(const BezierPatch& piece, double s0, double t0, double h0,
@@ -122,7 +129,7 @@ int PatchSampler::add_crossing(const BezierPatch& piece, double s0, double t0, d
         for (int k = 0; k < max_root_iterations; ++k) {
             lambda = (a * fb - b * fa) / (fb - fa);
             double f = patch_point(piece, s0 + (s1 - s0) * lambda, t0 + (t1 - t0) * lambda).z - z_;
-            if (std::abs(f) < 1e-13 || b - a < 1e-15) break;
+            if (std::abs(f) < 1e-12 || b - a < 1e-15) break;
             if ((f < 0) == (fa < 0)) {
                 a = lambda;
                 fa = f;
@@ -143,7 +150,8 @@ int PatchSampler::add_crossing(const BezierPatch& piece, double s0, double t0, d
     double length = norm(normal);
     normal = length > 1e-14 ? normal / length : unit_normal(piece, s, t);
     if (face_->reversed) normal = -normal;
-    out.crossings.push_back(Crossing{point.xy(), normal, tiny_->body, tiny_->face});
+    out.crossings.push_back(
+        Crossing{point.xy(), normal, tiny_->body, tiny_->face, h0 == 0 || h1 == 0});
     return static_cast<int>(out.crossings.size()) - 1;
 }
 
@@ -202,20 +210,16 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
         }
 }
 
-void PatchSampler::sample_border(const BezierPatch& piece, int ns, int nt, LayerSamples& out) {
-    auto keep_row = [&](int n_s, int n_t) {
-        grid_.evaluate(piece, n_s, n_t);
-        for (int i = 0; i < n_s; ++i)
-            for (int j = 0; j < n_t; ++j) {
-                const Vec3& p = grid_.at(i, j);
-                double height = snap(p.z - z_);
-                double s = static_cast<double>(i) / (n_s - 1), t = static_cast<double>(j) / (n_t - 1);
-                if (std::abs(height) <= tau_ && kept(piece, s, t))
-                    add_sample(piece, s, t, p, height, false, out);
-            }
-    };
-    keep_row(std::max(ns, 2), 2);
-    keep_row(2, std::max(nt, 2));
+void PatchSampler::sample_border(const BezierPatch& piece, LayerSamples& out) {
+    // Corners and edge midpoints: enough to name the WEAK cells around.
+    for (double s : {0.0, 0.5, 1.0})
+        for (double t : {0.0, 0.5, 1.0}) {
+            if (s == 0.5 && t == 0.5) continue;
+            Vec3 p = patch_point(piece, s, t);
+            double height = snap(p.z - z_);
+            if (std::abs(height) <= tau_ && kept(piece, s, t))
+                add_sample(piece, s, t, p, height, false, out);
+        }
 }
 
 void PatchSampler::add_footprint(const BezierPatch& piece, LayerSamples& out) {
@@ -225,7 +229,7 @@ void PatchSampler::add_footprint(const BezierPatch& piece, LayerSamples& out) {
     grid_resolution(piece, 2 * tau_, ns, nt);
     ns = std::max(ns, 2);
     nt = std::max(nt, 2);
-    InPlaneFootprint footprint{tiny_->body, {}};
+    InPlaneFootprint footprint{tiny_->body, tiny_->face, {}};
     auto visit = [&](double s, double t) {
         if (!kept(piece, s, t)) return;
         Vec3 p = patch_point(piece, s, t);

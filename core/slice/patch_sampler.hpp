@@ -7,8 +7,10 @@
 // Where the grid's heights change sign along an edge, the crossing is root-
 // found on the patch (the exact intersection, beyond the seed), and crossings
 // of one grid cell are linked (marching squares, saddles by the centre).
-// Pieces lying in the plane give their outline instead. Large pieces wholly
-// on one side of the plane are sampled along their border only.
+// Pieces lying in the plane give their outline instead. Pieces wholly on one
+// side of the plane hold no crossing and are sampled at their corners and
+// edge midpoints only (their samples only name WEAK cells; a face nearly
+// parallel to the plane would otherwise cost its whole area / τ²).
 // One sampler per thread; scratch buffers are reused.
 #pragma once
 
@@ -31,7 +33,7 @@ public:
 
 private:
     void sample_piece(const BezierPatch& piece, int ns, int nt, LayerSamples& out);
-    void sample_border(const BezierPatch& piece, int ns, int nt, LayerSamples& out);
+    void sample_border(const BezierPatch& piece, LayerSamples& out);
     void add_footprint(const BezierPatch& piece, LayerSamples& out);
     void add_sample(const BezierPatch& piece, double s, double t, Vec3 position, double height,
                     bool in_plane, LayerSamples& out);
@@ -48,6 +50,10 @@ private:
     std::vector<int> edge_s_, edge_t_;
     std::vector<BezierPatch> stack_;
 };
+
+// The outward unit normal at a sample (never NaN; degenerate points take the
+// normal of a nearby regular point).
+Vec3 sample_normal(const Sample& sample);
 
 // Grid points needed along s and t so that neighbouring grid points are at
 // most `spacing` apart (a bound from the control net's differences and weights).

@@ -6,6 +6,7 @@
 
 #include "core/slice/boundary.hpp"
 #include "core/slice/ordering.hpp"
+#include "core/slice/patch_sampler.hpp"
 #include "core/slice/touch_classification.hpp"
 
 namespace lamina {
@@ -40,7 +41,7 @@ std::optional<Touch> build_touch(CellGrid& grid, const CellComponent& component,
     for (int index : component.cells) {
         const Cell& cell = grid.cells()[static_cast<std::size_t>(index)];
         if (cell.best_sample < 0) continue;
-        normal_z += samples[static_cast<std::size_t>(cell.best_sample)].normal.z;
+        normal_z += sample_normal(samples[static_cast<std::size_t>(cell.best_sample)]).z;
         if (std::abs(cell.best_height) < overall_height) {
             overall_height = std::abs(cell.best_height);
             overall_best = cell.best_sample;
