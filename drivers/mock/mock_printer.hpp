@@ -8,6 +8,10 @@
 // emergency parser, M115 capabilities and the boot banner, and injects faults
 // from a seeded schedule (fault_spec.hpp). Everything it executed and every
 // fault it injected is kept in an execution log: the oracle for tests.
+//
+// Like an auto-reset board, the printer boots (sends "start" and its banner)
+// about 40 ms after the host opens the pty, and powers off when the host
+// closes it; a reopen within a few milliseconds of closing may go unnoticed.
 #pragma once
 
 #include <chrono>

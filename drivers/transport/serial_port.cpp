@@ -73,7 +73,10 @@ DtrPolicy parse_dtr_policy(const std::string& text) {
 std::unique_ptr<Transport> open_serial_port(asio::io_context& io, const SerialOptions& options) {
     if (options.baud == 0) throw TransportError(options.path + ": baud rate must be positive");
     UniqueFd fd(::open(options.path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
-    if (!fd.valid()) fail(options, "cannot open", errno);
+    if (!fd.valid()) {
+        if (errno == EBUSY) throw TransportError(options.path + ": already in use by another program (exclusive)");
+        fail(options, "cannot open", errno);
+    }
     if (!::isatty(fd.get())) throw TransportError(options.path + ": not a terminal device");
     lock_exclusively(fd.get(), options);
     if (int e = make_raw(fd.get()); e != 0) fail(options, "configuring raw 8N1", e);
