@@ -180,6 +180,44 @@ TEST(MockPrinter, TheSameSeedGivesTheSameFaultSchedule) {
     EXPECT_NE(a, c);
 }
 
+TEST(MockPrinter, ReceiveFaultsAreLoggedAtTheLineTheyHit) {
+    MockPrinterThread mock(fast("rx_flip=1"));  // one flipped byte in every line
+    mock.start();
+    PtyClient host(mock.pty_path());
+    ASSERT_TRUE(host.wait_for_start());
+    host.send_line(1, "G90");
+    auto replies = host.read_until("ok");
+    ASSERT_EQ(replies.size(), 3u);
+    EXPECT_EQ(replies[0].rfind("Error:", 0), 0u);
+    EXPECT_EQ(replies[1], "Resend: 1");
+    ASSERT_TRUE(mock.wait_until([](const auto& log) { return !log.empty(); }, 1000ms));
+    auto log = mock.log();
+    ASSERT_EQ(log.size(), 1u);
+    EXPECT_EQ(log[0].fault, "rx_flip");
+    EXPECT_EQ(log[0].at, 1);
+}
+
+TEST(MockPrinter, SentByteFlipsKeepLinesWhole) {
+    MockPrinterThread mock(fast("tx_flip=1"));  // every byte but newlines flipped
+    mock.start();
+    PtyClient host(mock.pty_path());
+    auto first = host.read_line(2000ms);  // the banner's "start", corrupted
+    ASSERT_TRUE(first);
+    EXPECT_EQ(first->size(), 5u);
+    EXPECT_NE(*first, "start");
+    host.read_until("zzz", 300ms);  // the rest of the banner
+    host.send_line(1, "G90");
+    auto ok = host.read_line(2000ms);
+    ASSERT_TRUE(ok);
+    EXPECT_EQ(ok->size(), 2u);
+    EXPECT_NE(*ok, "ok");
+    ASSERT_TRUE(mock.wait_until([](const auto& log) {
+        for (const auto& e : log)
+            if (e.fault == "tx_flip" && e.at == 1) return true;
+        return false;
+    }, 1000ms));
+}
+
 TEST(MockPrinter, BadFaultSpecIsRefusedNamingTheKey) {
     try {
         MockPrinterThread mock(fast("seed=1,bogus=2"));
