@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -68,12 +69,18 @@ TEST(ModelJsonWriter, WritingTwiceGivesTheSameText) {
     EXPECT_EQ(write_model_json(parse_model_json(once, "written")), once);
 }
 
-TEST(ModelJsonWriter, SharedModelsSurviveParseWriteParse) {
-    for (const char* name : {"box", "cone", "cylinder", "sphere", "step", "torus", "two_spheres"}) {
+TEST(ModelJsonWriter, EverySharedModelSurvivesParseWriteParse) {
+    int files = 0;
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(LAMINA_SHARED_DIR) + "/models")) {
+        if (entry.path().extension() != ".json") continue;
+        const std::string name = entry.path().stem().string();
         const Model first = parse_model_json(read_shared(name), name);
         const Model second = parse_model_json(write_model_json(first), name);
         EXPECT_EQ(test::first_difference(first, second), "") << name;
+        ++files;
     }
+    EXPECT_GE(files, 7) << "box, cone, cylinder, sphere, step, torus, two_spheres at least";
 }
 
 TEST(ModelJsonWriter, PutsOneControlPointRowOnALine) {
