@@ -1,0 +1,2 @@
+lamina_add_test_suite(test_daemon_systemd LABEL daemon DEPS nlohmann_json::nlohmann_json)
+add_dependencies(test_daemon_systemd laminad)
