@@ -48,12 +48,10 @@ struct Inspection {
 
 Inspection inspect(const std::string& path, const SliceSettings& settings) {
     std::vector<std::string> import_warnings;
-    Inspection result{path,     load_model_file(path, &import_warnings, {settings.tolerance_mm}),
-                      settings, {},
-                      {},       {},
-                      0,        0,
-                      {},       0,
-                      {}};
+    Inspection result;
+    result.source = path;
+    result.settings = settings;
+    result.model = load_model_file(path, &import_warnings, {settings.tolerance_mm});
     for (std::string& w : import_warnings) result.warnings.push_back({-1, -1, std::move(w)});
     for (const Body& body : result.model.bodies) {
         std::vector<FaceFacts>& facts = result.faces.emplace_back();
