@@ -13,7 +13,7 @@
 #include <iostream>
 #include <sstream>
 
-include <asio/io_context.hpp>
+#include <asio/io_context.hpp>
 #include <asio/post.hpp>
 #include <asio/signal_set.hpp>
 #include <asio/steady_timer.hpp>
