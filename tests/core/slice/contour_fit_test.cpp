@@ -1,0 +1,92 @@
+// B-spline fits of contours: within τ/2 of every input point, discretised at
+// chord error ≤ τ/4, periodic when closed.
+#include "core/slice/contour_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace lamina {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::vector<Vec2> circle(double r, int n) {
+    std::vector<Vec2> points;
+    for (int k = 0; k < n; ++k) {
+        double a = 2 * kPi * k / n;
+        points.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    return points;
+}
+
+double max_radial_error(const std::vector<Vec2>& points, double r) {
+    double worst = 0;
+    for (const Vec2& p : points) worst = std::max(worst, std::abs(norm(p) - r));
+    return worst;
+}
+
+TEST(ContourFit, ClosedCircleFitStaysWithinHalfTheTolerance) {
+    const double tau = 0.02;
+    std::vector<Vec2> points = circle(17.32, 12000);
+    FittedContour fit = fit_contour(points, true, tau);
+    EXPECT_TRUE(fit.curve.closed);
+    EXPECT_EQ(fit.curve.degree, 3);
+    EXPECT_LE(fit.max_deviation, tau / 2);
+    // The curve itself, densely evaluated, stays on the circle.
+    int segments = curve_segments(fit.curve);
+    for (int k = 0; k < segments * 4; ++k)
+        EXPECT_NEAR(norm(evaluate_curve(fit.curve, k / 4.0)), 17.32, tau / 2);
+    // The ring: fewer points than the input, each on the circle, chords within τ/4.
+    EXPECT_LT(fit.polyline.size(), points.size());
+    EXPECT_LT(max_radial_error(fit.polyline, 17.32), tau / 4);
+    for (std::size_t i = 0; i < fit.polyline.size(); ++i) {
+        Vec2 mid = (fit.polyline[i] + fit.polyline[(i + 1) % fit.polyline.size()]) / 2;
+        EXPECT_LT(17.32 - norm(mid), tau / 4);
+    }
+}
+
+TEST(ContourFit, PeriodicCurveClosesOnItselfSmoothly) {
+    FittedContour fit = fit_contour(circle(5, 600), true, 0.02);
+    int segments = curve_segments(fit.curve);
+    Vec2 start = evaluate_curve(fit.curve, 0), end = evaluate_curve(fit.curve, segments);
+    EXPECT_LT(distance(start, end), 1e-9);
+    Vec2 before = evaluate_curve(fit.curve, segments - 1e-6), after = evaluate_curve(fit.curve, 1e-6);
+    EXPECT_LT(distance(before, after), 1e-4);
+}
+
+TEST(ContourFit, SharpCornersOfARectangleStayWithinHalfTheTolerance) {
+    const double tau = 0.02;
+    std::vector<Vec2> points;
+    for (int i = 0; i < 400; ++i) points.push_back({-20 + 0.1 * i, -15});
+    for (int i = 0; i < 300; ++i) points.push_back({20, -15 + 0.1 * i});
+    for (int i = 0; i < 400; ++i) points.push_back({20 - 0.1 * i, 15});
+    for (int i = 0; i < 300; ++i) points.push_back({-20, 15 - 0.1 * i});
+    FittedContour fit = fit_contour(points, true, tau);
+    EXPECT_LE(fit.max_deviation, tau / 2);
+    for (const Vec2& p : fit.polyline) {
+        double outside = std::max(std::abs(p.x) - 20, std::abs(p.y) - 15);
+        EXPECT_LT(outside, tau / 2);
+    }
+}
+
+TEST(ContourFit, OpenContourKeepsItsEnds) {
+    std::vector<Vec2> points;
+    for (int i = 0; i <= 100; ++i) points.push_back({i * 0.01, std::sin(i * 0.01)});
+    FittedContour fit = fit_contour(points, false, 0.02);
+    EXPECT_FALSE(fit.curve.closed);
+    EXPECT_LE(fit.max_deviation, 0.01);
+    EXPECT_LT(distance(fit.polyline.front(), points.front()), 1e-12);
+    EXPECT_LT(distance(fit.polyline.back(), points.back()), 1e-12);
+    EXPECT_LT(distance(evaluate_curve(fit.curve, curve_segments(fit.curve)), points.back()), 1e-9);
+}
+
+TEST(ContourFit, TinyLoopKeepsEnoughPointsToStayALoop) {
+    FittedContour fit = fit_contour(circle(6.7e-4, 40), true, 0.02);
+    EXPECT_GE(fit.polyline.size(), 12u);
+    EXPECT_LT(max_radial_error(fit.polyline, 6.7e-4), 1e-9);
+}
+
+}  // namespace
+}  // namespace lamina
