@@ -6,22 +6,9 @@
 #include <cmath>
 
 #include "core/nurbs/surface_eval.hpp"
+#include "core/slice/trim_region.hpp"
 
 namespace lamina {
-
-bool inside_trim(const std::vector<TrimLoop>& trim, Vec2 uv) {
-    if (trim.empty()) return true;
-    bool inside = false;
-    for (const TrimLoop& loop : trim) {
-        for (std::size_t i = 0, n = loop.size(), j = n - 1; i < n; j = i++) {
-            const Vec2 a = loop[i], b = loop[j];
-            if ((a.y > uv.y) != (b.y > uv.y) &&
-                uv.x < (b.x - a.x) * (uv.y - a.y) / (b.y - a.y) + a.x)
-                inside = !inside;
-        }
-    }
-    return inside;
-}
 
 namespace {
 

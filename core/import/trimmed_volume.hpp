@@ -14,8 +14,4 @@ namespace lamina {
 // nothing. Accurate to a fraction of a percent for ordinary solids.
 double trimmed_body_volume(const Body& body, int cells_per_face = 48);
 
-// Even-odd point-in-loops test in a face's (u, v) domain; an untrimmed face
-// contains every point.
-bool inside_trim(const std::vector<TrimLoop>& trim, Vec2 uv);
-
 }  // namespace lamina

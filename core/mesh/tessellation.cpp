@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "core/import/trimmed_volume.hpp"
+#include "core/slice/trim_region.hpp"
 #include "core/nurbs/surface_eval.hpp"
 
 namespace lamina {

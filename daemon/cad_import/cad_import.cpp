@@ -84,9 +84,8 @@ ReadShape read_shape(const std::string& path) {
     return {std::move(reader), shape, is_step};
 }
 
-// The face taken to the other side of its loops: the whole domain with the
-// old loops as holes (trim loops follow the even-odd rule), and the normal
-// turned back to the one the file gave.
+// The face taken to the other side of its one loop: the whole domain with
+// that loop as a hole, and the normal turned back to the one the file gave.
 void trim_to_other_side(Face& face) {
     const NurbsSurface& s = face.surface;
     TrimLoop domain{{s.u_min(), s.v_min()}, {s.u_max(), s.v_min()}, {s.u_max(), s.v_max()}, {s.u_min(), s.v_max()}};
@@ -198,7 +197,12 @@ CadImport import_cad_file(const std::string& path, const CadImportOptions& optio
             if (!against_file.empty() && static_cast<int>(against_file.size()) < with_sense) {
                 for (int index : against_file) {
                     Face& face = body.faces[static_cast<std::size_t>(index)];
-                    if (face.trim.empty()) continue;
+                    if (face.trim.size() != 1) {
+                        result.warnings.push_back(
+                            "body '" + name + "' face " + std::to_string(index) +
+                            ": OpenCASCADE turned it against the file's face sense: it may be trimmed on the wrong side");
+                        continue;
+                    }
                     face = cad::convert_face(occt_faces[static_cast<std::size_t>(index)],
                                              options.trim_chord_error_mm,
                                              "body '" + name + "' face " + std::to_string(index),
