@@ -1,7 +1,7 @@
 // Time per layer of toolpath planning + G-code generation (PrintJob, the
 // same code the daemon streams from), for the layers of every example solid
 // with both shipped printer profiles. Counters: layers, G-code bytes and
-// lines per layer, microseconds per layer. The layers are exact analytic
+// lines per layer, CPU microseconds per layer. The layers are exact analytic
 // sections (tests/core/gcode/support/analytic_solids.hpp), built before
 // timing, so only the toolpath and G-code stages are measured.
 //
@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -45,7 +46,7 @@ void run(benchmark::State& state, testing::Solid solid, const std::string& print
     std::size_t bytes = 0, lines = 0;
     double seconds = 0;
     for (auto _ : state) {
-        auto start = std::chrono::steady_clock::now();
+        const std::clock_t start = std::clock();
         PrintJob job(settings, bounds);
         bytes = lines = 0;
         auto take = [&](const std::vector<std::string>& out) {
@@ -56,13 +57,13 @@ void run(benchmark::State& state, testing::Solid solid, const std::string& print
         for (const Layer& layer : layers) take(job.push_layer(layer));
         take(job.finish());
         benchmark::DoNotOptimize(bytes);
-        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     }
     const double n = static_cast<double>(count);
     state.counters["layers"] = n;
     state.counters["bytes_per_layer"] = static_cast<double>(bytes) / n;
     state.counters["lines_per_layer"] = static_cast<double>(lines) / n;
-    state.counters["us_per_layer"] = seconds * 1e6 / (n * static_cast<double>(state.iterations()));
+    state.counters["cpu_us_per_layer"] = seconds * 1e6 / (n * static_cast<double>(state.iterations()));
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * count);
 }
 

@@ -18,6 +18,11 @@ namespace {
 // Index tolerance: the slicer computes zmin + (i + ½)·h in floating point.
 constexpr double kLayerGridSlack = 1e-3;
 
+const PrintSettings& checked(const PrintSettings& settings) {
+    check_settings(settings);
+    return settings;
+}
+
 std::vector<std::string> append(std::vector<std::string> a, std::vector<std::string> b) {
     a.insert(a.end(), std::make_move_iterator(b.begin()), std::make_move_iterator(b.end()));
     return a;
@@ -26,7 +31,7 @@ std::vector<std::string> append(std::vector<std::string> a, std::vector<std::str
 }  // namespace
 
 PrintJob::PrintJob(const PrintSettings& settings, const Box3& model_bounds)
-    : settings_((check_settings(settings), settings)),
+    : settings_(checked(settings)),
       toolpath_(toolpath_settings(settings)),
       placement_(place_on_bed(model_bounds, settings)),
       writer_(settings, placement_.offset_xy) {}

@@ -24,12 +24,15 @@ using testing::Solid;
 struct ExampleCase {
     std::string model;
     Solid solid;
+    std::string printer;  // the two shipped printers take turns
+    std::string material;
 };
 
 class PrintJobFromSlicer : public ::testing::TestWithParam<ExampleCase> {};
 
 TEST_P(PrintJobFromSlicer, GcodeIsValidAndExtrudesOnlyInsideTheSolid) {
-    const PrintSettings settings = testing::shipped_settings("generic-i3", "pla", {{"layer_height_mm", "0.3"}});
+    const PrintSettings settings =
+        testing::shipped_settings(GetParam().printer, GetParam().material, {{"layer_height_mm", "0.3"}});
     SliceSettings slice;
     slice.layer_height_mm = settings.layer_height_mm;
     const Model model = example_model(GetParam().model);
@@ -70,12 +73,14 @@ TEST_P(PrintJobFromSlicer, GcodeIsValidAndExtrudesOnlyInsideTheSolid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ExampleModels, PrintJobFromSlicer,
-                         ::testing::Values(ExampleCase{"sphere", Solid::sphere}, ExampleCase{"box", Solid::box},
-                                           ExampleCase{"torus", Solid::torus}, ExampleCase{"cone", Solid::cone},
-                                           ExampleCase{"cylinder", Solid::cylinder},
-                                           ExampleCase{"stepped", Solid::stepped},
-                                           ExampleCase{"two_spheres", Solid::two_spheres},
-                                           ExampleCase{"hollow_sphere", Solid::hollow_sphere}),
+                         ::testing::Values(ExampleCase{"sphere", Solid::sphere, "generic-i3", "pla"},
+                                           ExampleCase{"box", Solid::box, "ender3", "petg"},
+                                           ExampleCase{"torus", Solid::torus, "generic-i3", "pla"},
+                                           ExampleCase{"cone", Solid::cone, "ender3", "petg"},
+                                           ExampleCase{"cylinder", Solid::cylinder, "generic-i3", "petg"},
+                                           ExampleCase{"stepped", Solid::stepped, "ender3", "pla"},
+                                           ExampleCase{"two_spheres", Solid::two_spheres, "ender3", "pla"},
+                                           ExampleCase{"hollow_sphere", Solid::hollow_sphere, "generic-i3", "petg"}),
                          [](const ::testing::TestParamInfo<ExampleCase>& param_info) { return param_info.param.model; });
 
 }  // namespace
