@@ -14,6 +14,8 @@
 namespace lamina::link {
 
 namespace {
+constexpr int kQuietProbes = 3;
+
 FlowLimits effective_limits(const EngineOptions& options) {
     FlowLimits limits = options.flow;
     if (options.ping_pong) limits.max_lines = 1;
@@ -239,6 +241,7 @@ void DeliveryEngine::restart_deadline(TimePoint now) {
         return;
     }
     quiet_probe_at_ = now + options_.quiet_probe_after;
+    quiet_probes_ = 0;
     deadline_ = now + deadline_for(body_of(window_.in_flight().front().n), options_.deadlines).budget;
 }
 
@@ -329,6 +332,7 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
     if (ok.temperatures) {
         if (const auto m105 = newest_in_flight_m105()) {  // an M105's answer: all before it got through
             acknowledge_through(*m105, now);
+            oks_to_swallow_ = 0;  // replies come in order: any resend ok still awaited was lost
             return;
         }
     }
@@ -408,13 +412,15 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     restart_deadline(now);
 }
 
-// The printer accepted every acknowledged line, so it can only ask for
-// last acknowledged + 1 … last sent + 1. Replies carry no checksum: a request
-// outside that range is believed only when the error line before it agrees
-// or the same request comes twice in a row; otherwise it is taken for noise
-// and ignored (a quiet probe will make the printer ask again).
+// Replies carry no checksum: a request the history cannot answer is believed
+// only when the error line before it agrees or the same request comes twice
+// in a row; otherwise it is taken for noise and ignored (a quiet probe will
+// make the printer ask again).
 bool DeliveryEngine::plausible_request(long long n, long long requested) {
-    const bool in_range = n >= last_acknowledged_n_ + 1 && n <= highest_sent_ + 1;
+    // Replaying from a line the printer already has is safe (it refuses any
+    // N but the one it expects and asks again); only a request the history
+    // cannot answer needs confirmation before it aborts the stream.
+    const bool in_range = history_.contains(n) || n == highest_sent_ + 1;
     const bool corroborated = error_last_line_ && *error_last_line_ + 1 == requested;
     const bool repeated = implausible_request_ == requested;
     error_last_line_.reset();
@@ -439,9 +445,15 @@ void DeliveryEngine::on_tick(TimePoint now) {
     }
     if (!active()) return;
     if (quiet_probe_at_ && now >= *quiet_probe_at_) {
-        quiet_probe_at_.reset();  // re-armed by the next acknowledgement
-        coalesce_budget_ = 0;     // silence: no stale request is on its way any more
-        if (!probe_in_flight()) send_probe(now, false);
+        // Up to kQuietProbes probes, each after twice the previous wait (the
+        // answer to a probe can be lost too); then only the deadline probes.
+        quiet_probe_at_.reset();
+        coalesce_budget_ = 0;  // silence: no stale request is on its way any more
+        if (quiet_probes_ < kQuietProbes) {
+            ++quiet_probes_;
+            send_probe(now, false);
+            quiet_probe_at_ = now + options_.quiet_probe_after * (1 << quiet_probes_);
+        }
     }
     if (deadline_ && now >= *deadline_) {
         if (failed_probes_ >= options_.max_failed_probes) {

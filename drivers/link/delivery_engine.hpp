@@ -181,6 +181,7 @@ private:
     // Deadlines and probes.
     std::optional<TimePoint> deadline_;
     std::optional<TimePoint> quiet_probe_at_;
+    int quiet_probes_ = 0;  // since the last acknowledgement
     int failed_probes_ = 0;
 };
 

@@ -6,6 +6,7 @@
 // drivers_integration_full_sweep, LABEL slow) covers seeds 1-20.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <tuple>
 
 #include "tests/drivers/integration/support/link_harness.hpp"
@@ -31,7 +32,7 @@ TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
     options.start_wait = 2s;
     LinkHarness harness(mock, options);
     ASSERT_EQ(harness.connect(), "");
-    const std::vector<std::string> program = short_moves(10000);
+    const std::vector<std::string> program = short_moves(std::getenv("LAMINA_NOISE_LINES") ? std::atoi(std::getenv("LAMINA_NOISE_LINES")) : 10000);
     const auto failure = harness.stream(program, 600s);
     ASSERT_FALSE(failure) << failure->reason;
     EXPECT_EQ(check_executed_exactly_once(harness.executed_job(), program), "");

@@ -55,7 +55,11 @@ LinkHarness::LinkHarness(MockOptions mock_options, link::LinkOptions link_option
         replies_.push_back({Clock::now(), line, false});
     };
     if (std::getenv("LAMINA_LINK_DEBUG")) {  // the link's own log on stderr, for debugging a test
-        callbacks.log = [](const std::string& message) { std::fprintf(stderr, "link: %s\n", message.c_str()); };
+        const auto t0 = Clock::now();
+        callbacks.log = [t0](const std::string& message) {
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+            std::fprintf(stderr, "link %8.1f ms: %s\n", ms, message.c_str());
+        };
     }
     link_ = std::make_unique<link::PrinterLink>(io_, std::move(link_options), std::move(callbacks));
     thread_ = std::thread([this] { io_.run(); });
