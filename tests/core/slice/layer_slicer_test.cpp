@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -95,6 +96,110 @@ TEST(LayerSlicer, SphereJustOutsideItsPolesIsEmpty) {
         EXPECT_TRUE(layer.regions.empty()) << z;
         EXPECT_TRUE(layer.touches.empty()) << z;
     }
+}
+
+TEST(LayerSlicer, TorusOnTheBedIsACurveTouchNotARegion) {
+    Layer layer = slice(model_of({make_torus({0, 0, 5}, 20, 5)}), 0, 0.02).layer;
+    EXPECT_TRUE(layer.regions.empty());
+    ASSERT_EQ(layer.touches.size(), 1u);
+    EXPECT_EQ(layer.touches[0].type, TouchType::curve);
+    EXPECT_EQ(layer.touches[0].side, MaterialSide::above);
+    for (const Vec2& p : layer.touches[0].points) EXPECT_NEAR(norm(p), 20, 0.02);
+}
+
+TEST(LayerSlicer, TorusAtItsWaistIsAnAnnulusWithAClockwiseHole) {
+    Layer layer = slice(model_of({make_torus({0, 0, 5}, 20, 5)}), 5, 0.02).layer;
+    ASSERT_EQ(layer.regions.size(), 1u);
+    ASSERT_EQ(layer.regions[0].holes.size(), 1u);
+    EXPECT_LT(radial_error(layer.regions[0].outer, {0, 0}, 25), 0.02);
+    EXPECT_LT(radial_error(layer.regions[0].holes[0], {0, 0}, 15), 0.02);
+    EXPECT_LT(ring_area(layer.regions[0].holes[0]), 0);
+}
+
+TEST(LayerSlicer, CylinderOnItsSideTouchesTheBedAlongALine) {
+    Layer layer = slice(model_of({make_cylinder({-30, 0, 10}, {30, 0, 10}, 10)}), 0, 0.02).layer;
+    EXPECT_TRUE(layer.regions.empty());
+    ASSERT_EQ(layer.touches.size(), 1u);
+    EXPECT_EQ(layer.touches[0].type, TouchType::line);
+    EXPECT_EQ(layer.touches[0].side, MaterialSide::above);
+    ASSERT_EQ(layer.touches[0].points.size(), 2u);
+    double x0 = std::min(layer.touches[0].points[0].x, layer.touches[0].points[1].x);
+    double x1 = std::max(layer.touches[0].points[0].x, layer.touches[0].points[1].x);
+    EXPECT_NEAR(x0, -30, 0.02);
+    EXPECT_NEAR(x1, 30, 0.02);
+}
+
+TEST(LayerSlicer, BoxTopFaceInThePlaneIsAPlanarRegion) {
+    Layer layer = slice(model_of({make_box({-20, -15, 0}, {20, 15, 20})}), 20, 0.1).layer;
+    ASSERT_EQ(layer.regions.size(), 1u);
+    EXPECT_TRUE(layer.regions[0].planar);
+    EXPECT_NEAR(ring_area(layer.regions[0].outer), 40 * 30, 1e-6);
+    EXPECT_TRUE(layer.touches.empty());
+    Layer above = slice(model_of({make_box({-20, -15, 0}, {20, 15, 20})}), 20 + 1e-3, 0.1).layer;
+    EXPECT_TRUE(above.regions.empty());
+}
+
+TEST(LayerSlicer, HollowSphereGivesARegionWithAHole) {
+    Layer layer = slice(model_of({make_hollow_sphere({0, 0, 20}, 20, 15)}), 20, 0.02).layer;
+    ASSERT_EQ(layer.regions.size(), 1u);
+    ASSERT_EQ(layer.regions[0].holes.size(), 1u);
+    EXPECT_LT(radial_error(layer.regions[0].holes[0], {0, 0}, 15), 0.02);
+}
+
+TEST(LayerSlicer, OverlappingBodiesMergeAndTouchingBoxesMerge) {
+    Layer spheres = slice(model_of({make_sphere({-10, 0, 15}, 15, "a"), make_sphere({10, 0, 15}, 15, "b")}),
+                          15, 0.02).layer;
+    EXPECT_EQ(spheres.regions.size(), 1u);
+    Layer boxes = slice(model_of({make_box({0, 0, 0}, {10, 10, 10}, "a"), make_box({10, 0, 0}, {20, 10, 10}, "b")}),
+                        5, 0.1).layer;
+    ASSERT_EQ(boxes.regions.size(), 1u);
+    EXPECT_NEAR(ring_area(boxes.regions[0].outer), 200, 1e-6);
+}
+
+TEST(LayerSlicer, TwoSpheresJustBelowTheirTangencyStayTwoLoops) {
+    double tangency = 15 - std::sqrt(125.0);
+    Layer layer = slice(model_of({make_sphere({-10, 0, 15}, 15, "a"), make_sphere({10, 0, 15}, 15, "b")}),
+                        tangency - 1e-3, 0.02).layer;
+    EXPECT_EQ(layer.regions.size(), 2u);
+}
+
+TEST(LayerSlicer, AnOpenBodyGivesAnOpenContourAndAWarningNamingItNeverACrash) {
+    Body box = make_box({-20, -15, 0}, {20, 15, 20}, "leaky");
+    // Drop the wall at x = 20: the box is no longer closed.
+    std::erase_if(box.faces, [](const Face& face) {
+        return std::all_of(face.surface.control_points.begin(), face.surface.control_points.end(),
+                           [](const WeightedPoint& p) { return std::abs(p.point.x - 20) < 1e-12; });
+    });
+    ASSERT_EQ(box.faces.size(), 5u);
+    Layer layer = slice(model_of({box}), 10, 0.1).layer;
+    ASSERT_EQ(layer.warnings.size(), 1u);
+    EXPECT_NE(layer.warnings[0].find("'leaky'"), std::string::npos);
+    EXPECT_NE(layer.warnings[0].find("z=10"), std::string::npos);
+    bool open_curve = std::any_of(layer.curves.begin(), layer.curves.end(),
+                                  [](const ContourCurve& c) { return !c.closed; });
+    EXPECT_TRUE(open_curve);
+}
+
+TEST(LayerSlicer, LayerHeightsAreTheMiddlesOfTheLayers) {
+    Box3 bounds;
+    bounds.add(Vec3{0, 0, 0});
+    bounds.add(Vec3{1, 1, 1});
+    std::vector<double> heights = layer_heights(bounds, SliceSettings{0.02, 0.25});
+    ASSERT_EQ(heights.size(), 4u);
+    EXPECT_DOUBLE_EQ(heights[0], 0.125);
+    EXPECT_DOUBLE_EQ(heights[3], 0.875);
+}
+
+TEST(LayerSlicer, DiagnosticsNameTheCellsOfASparseGrid) {
+    Sliced sliced = slice(model_of({make_sphere({0, 0, 20}, 20)}), 10, 0.1);
+    EXPECT_DOUBLE_EQ(sliced.diagnostics.cell_size, 0.1);
+    EXPECT_GT(sliced.diagnostics.sample_count, 0u);
+    EXPECT_GT(sliced.diagnostics.active_patch_count, 0u);
+    // Proportional to the contour, not the disc: far fewer cells than the disc's area / τ².
+    EXPECT_LT(sliced.diagnostics.cells.size(), 0.2 * kPi * 300 / 0.01);
+    bool boundary = std::any_of(sliced.diagnostics.cells.begin(), sliced.diagnostics.cells.end(),
+                                [](const CellView& c) { return c.state == CellState::boundary; });
+    EXPECT_TRUE(boundary);
 }
 
 }  // namespace
