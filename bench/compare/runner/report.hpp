@@ -1,0 +1,26 @@
+// Writing the comparison report: docs/comparison.md (tables, generated from
+// the run's rows) and the SVG pictures beside it in docs/comparison/.
+// Runs on the main thread after the measurements; writes files.
+#pragma once
+
+#include <string>
+
+#include "bench/compare/lib/comparison_run.hpp"
+
+namespace lamina::compare {
+
+struct RunContext {
+    std::string command;           // as typed
+    std::string date_utc;          // start of the run
+    std::string machine;           // nproc, CPU model, load average at start
+    double total_seconds = 0;      // wall time of the measurements
+    std::string external_slicers;  // what was found of prusa-slicer / CuraEngine
+};
+
+// Writes `markdown_path` and the SVGs into `svg_dir` (created); `svg_link`
+// is the folder as the markdown links it (relative). Throws std::runtime_error
+// naming the file that cannot be written.
+void write_report(const RunResult& result, const Plan& plan, const RunContext& context,
+                  const std::string& markdown_path, const std::string& svg_dir, const std::string& svg_link);
+
+}  // namespace lamina::compare
