@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 namespace lamina {
 namespace {
@@ -17,8 +16,10 @@ constexpr double degenerate_width_mm = 1e-9;
 // An on-plane chain whose area / perimeter is below this fraction of τ is a touch.
 constexpr double touch_sliver_width = 1e-3;
 
-std::int64_t bucket_key(long long bx, long long by) {
-    return static_cast<std::int64_t>(bx) * 73856093LL ^ static_cast<std::int64_t>(by) * 19349663LL;
+std::uint64_t bucket_key(long long bx, long long by) {
+    std::uint64_t k = static_cast<std::uint64_t>(bx) * 0x9E3779B97F4A7C15ULL ^
+                      static_cast<std::uint64_t>(by) * 0xC2B2AE3D27D4EB4FULL;
+    return k ^ (k >> 29);
 }
 
 double perimeter(const std::vector<Vec2>& points, bool closed) {
@@ -38,35 +39,32 @@ double signed_area(const std::vector<Vec2>& ring) {
 
 std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body, double tolerance,
                                            std::vector<Vec2>* degenerate_points) {
-    // 1. Merge coinciding crossings into nodes (bucketed by 1e-6 mm).
+    // 1. Merge coinciding crossings into nodes: exact match of the position
+    // rounded to 1e-7 mm (open addressing, reused). Two copies of one point
+    // that round differently are joined by the gap bridging below.
     node_of_.assign(samples.crossings.size(), -1);
     node_position_.clear();
     node_normal_.clear();
     node_on_vertex_.clear();
-    std::unordered_multimap<std::int64_t, int> buckets;
-    const double bucket = 1e-6;
+    std::size_t capacity = 64;
+    while (capacity < 2 * samples.crossings.size()) capacity *= 2;
+    table_keys_.assign(capacity, {0, 0});
+    table_nodes_.assign(capacity, -1);
     for (std::size_t c = 0; c < samples.crossings.size(); ++c) {
         const Crossing& crossing = samples.crossings[c];
         if (crossing.body != body) continue;
-        long long bx = std::llround(crossing.position.x / bucket);
-        long long by = std::llround(crossing.position.y / bucket);
-        int found = -1;
-        for (long long dx = -1; dx <= 1 && found < 0; ++dx)
-            for (long long dy = -1; dy <= 1 && found < 0; ++dy) {
-                auto range = buckets.equal_range(bucket_key(bx + dx, by + dy));
-                for (auto it = range.first; it != range.second; ++it)
-                    if (distance(node_position_[static_cast<std::size_t>(it->second)],
-                                 crossing.position) <= merge_distance_mm) {
-                        found = it->second;
-                        break;
-                    }
-            }
+        std::pair<long long, long long> key{std::llround(crossing.position.x / merge_distance_mm),
+                                            std::llround(crossing.position.y / merge_distance_mm)};
+        std::size_t slot = static_cast<std::size_t>(bucket_key(key.first, key.second)) & (capacity - 1);
+        while (table_nodes_[slot] >= 0 && table_keys_[slot] != key) slot = (slot + 1) & (capacity - 1);
+        int found = table_nodes_[slot];
         if (found < 0) {
             found = static_cast<int>(node_position_.size());
             node_position_.push_back(crossing.position);
             node_normal_.push_back(crossing.normal);
             node_on_vertex_.push_back(crossing.on_vertex);
-            buckets.emplace(bucket_key(bx, by), found);
+            table_nodes_[slot] = found;
+            table_keys_[slot] = key;
         } else {
             auto f = static_cast<std::size_t>(found);
             node_normal_[f] = node_normal_[f] + crossing.normal;

@@ -37,6 +37,8 @@ private:
     std::vector<std::vector<int>> adjacency_;  // node → edge ids
     std::vector<std::pair<int, int>> edges_;
     std::vector<bool> edge_used_;
+    std::vector<std::pair<long long, long long>> table_keys_;
+    std::vector<int> table_nodes_;
 };
 
 // Signed area of a closed polygon (positive: counter-clockwise).

@@ -14,7 +14,8 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
     Vec2 ab = b - a;
     double length2 = dot(ab, ab);
     double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
-    return distance(p, a + ab * t);
+    Vec2 d = p - (a + ab * t);
+    return std::sqrt(dot(d, d));
 }
 
 // Indices of a subset: each span at most max_span long with its skipped
@@ -55,11 +56,12 @@ std::vector<Vec2> solve_closed(const std::vector<Vec2>& q) {
     for (int iteration = 0; iteration < 60; ++iteration) {
         double change = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            Vec2 next = (q[i] * 6 - p[(i + n - 1) % n] - p[(i + 1) % n]) / 4;
-            change = std::max(change, distance(next, p[i]));
+            Vec2 next = (q[i] * 6 - p[i == 0 ? n - 1 : i - 1] - p[i + 1 == n ? 0 : i + 1]) / 4;
+            Vec2 d = next - p[i];
+            change = std::max(change, dot(d, d));
             p[i] = next;
         }
-        if (change < 1e-13) break;
+        if (change < 1e-26) break;
     }
     return p;
 }
@@ -73,10 +75,11 @@ std::vector<Vec2> solve_open(const std::vector<Vec2>& q) {
         double change = 0;
         for (std::size_t i = 1; i + 1 < n; ++i) {
             Vec2 next = (q[i] * 6 - p[i - 1] - p[i + 1]) / 4;
-            change = std::max(change, distance(next, p[i]));
+            Vec2 d = next - p[i];
+            change = std::max(change, dot(d, d));
             p[i] = next;
         }
-        if (change < 1e-13) break;
+        if (change < 1e-26) break;
     }
     std::vector<Vec2> result;
     result.push_back(p[0] * 2 - (n > 1 ? p[1] : p[0]));

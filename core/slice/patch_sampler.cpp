@@ -31,17 +31,21 @@ void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt)
         w_max = std::max(w_max, p.w);
     }
     double ratio = (w_max / w_min) * (w_max / w_min);
-    double speed_s = 0, speed_t = 0;
+    double speed_s = 0, speed_t = 0;  // squared, then the bound
     for (int i = 0; i < patch.rows(); ++i)
         for (int j = 0; j < patch.cols(); ++j) {
             Vec3 p = patch.cp(i, j).project();
-            if (i + 1 < patch.rows())
-                speed_s = std::max(speed_s, distance(patch.cp(i + 1, j).project(), p));
-            if (j + 1 < patch.cols())
-                speed_t = std::max(speed_t, distance(patch.cp(i, j + 1).project(), p));
+            if (i + 1 < patch.rows()) {
+                Vec3 d = patch.cp(i + 1, j).project() - p;
+                speed_s = std::max(speed_s, dot(d, d));
+            }
+            if (j + 1 < patch.cols()) {
+                Vec3 d = patch.cp(i, j + 1).project() - p;
+                speed_t = std::max(speed_t, dot(d, d));
+            }
         }
-    speed_s *= patch.degree_u * ratio;
-    speed_t *= patch.degree_v * ratio;
+    speed_s = std::sqrt(speed_s) * patch.degree_u * ratio;
+    speed_t = std::sqrt(speed_t) * patch.degree_v * ratio;
     auto count = [&](double speed) {
         double n = std::ceil(speed / spacing);
         return static_cast<int>(std::clamp(n, 1.0, 1e6)) + 1;
