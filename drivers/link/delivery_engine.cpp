@@ -62,6 +62,9 @@ void DeliveryEngine::start(LineSource& source, TimePoint now, bool renumber) {
     }
     source_ = &source;
     job_acknowledged_ = 0;
+    credit_uncertain_ = false;
+    confirmation_sent_ = false;
+    renumbered_from_.reset();
     pending_.reset();
     if (renumber) {
         renumbered_from_ = next_n_;
@@ -153,7 +156,7 @@ void DeliveryEngine::pump(TimePoint now) {
         highest_sent_ = n;
         send_framed(n, framed, false, now);
     }
-    finish_if_drained();
+    finish_if_drained(now);
 }
 
 void DeliveryEngine::send_framed(long long n, const std::string& framed, bool replay, TimePoint now) {
@@ -164,6 +167,7 @@ void DeliveryEngine::send_framed(long long n, const std::string& framed, bool re
 }
 
 void DeliveryEngine::send_probe(TimePoint now, bool counted) {
+    credit_uncertain_ = true;
     const long long n = next_n_++;
     const std::string framed = encode_line(n, "M105");
     history_.record(n, framed, probe);
@@ -190,9 +194,16 @@ void DeliveryEngine::emergency_stop() {
     fail("emergency stop");
 }
 
-void DeliveryEngine::finish_if_drained() {
+void DeliveryEngine::finish_if_drained(TimePoint now) {
     if (state_ == StreamState::draining && window_.lines_in_flight() == 0 && !replay_cursor_ &&
         !resend_ok_wait_until_) {
+        if (credit_uncertain_ && !confirmation_sent_) {
+            // Some ok may have been credited to the wrong line: the answer to
+            // one more M105 proves the printer has processed everything.
+            confirmation_sent_ = true;
+            send_probe(now, false);
+            return;
+        }
         deadline_.reset();
         quiet_probe_at_.reset();
         transition(StreamEvent::all_acknowledged);
@@ -204,7 +215,6 @@ void DeliveryEngine::finish_if_drained() {
 void DeliveryEngine::acknowledged(long long n, TimePoint /*now*/) {
     last_acknowledged_n_ = n;
     failed_probes_ = 0;
-    if (renumbered_from_) renumbered_from_.reset();
     if (replayed_n_ && n >= *replayed_n_) {  // the replay got through: stale requests are over
         replayed_n_.reset();
         coalesce_budget_ = 0;
@@ -219,6 +229,7 @@ void DeliveryEngine::acknowledged(long long n, TimePoint /*now*/) {
 void DeliveryEngine::acknowledge_oldest(TimePoint now) {
     const auto n = window_.acknowledge_oldest();
     if (!n) {
+        credit_uncertain_ = true;
         if (events_.log) events_.log("extra ok ignored (nothing in flight)");
         return;
     }
@@ -341,6 +352,13 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
         return;
     }
     if (ok.line && !in_flight.empty() && *ok.line < in_flight.front().n) return;  // repeated news
+    if (!in_flight.empty() && history_.contains(in_flight.front().n) && history_.tag(in_flight.front().n) == probe) {
+        // A probe is answered with `ok T:…`; a bare ok now is a late one for
+        // a line already credited.
+        credit_uncertain_ = true;
+        if (events_.log) events_.log("late ok ignored (a probe is next)");
+        return;
+    }
     acknowledge_oldest(now);
 }
 
@@ -361,6 +379,7 @@ void DeliveryEngine::take_resend_ok(TimePoint now) {
 void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     const bool back_to_back = last_reply_was_resend_ && replayed_n_ == requested;
     const bool after_line_number_error = last_error_was_line_number_;
+    credit_uncertain_ = true;
     last_reply_was_resend_ = true;
     last_error_was_line_number_ = true;  // unknown until the next error line
     if (!active()) {
@@ -368,7 +387,11 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
         return;
     }
     long long n = requested;
-    if (renumbered_from_ && n == *renumbered_from_ && history_.contains(0)) n = 0;  // M110 was lost
+    // The printer still counts in the old numbering: the M110 was lost.
+    if (renumbered_from_ && n == *renumbered_from_ && history_.contains(0) &&
+        (n > highest_sent_ + 1 || last_acknowledged_n_ <= 0)) {
+        n = 0;
+    }
     if (!plausible_request(n, requested)) return;
     if (!history_.contains(n) && n != highest_sent_ + 1) {
         const std::string held = history_.size() == 0 ? std::string("nothing")
@@ -412,19 +435,19 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     restart_deadline(now);
 }
 
-// Replies carry no checksum: a request the history cannot answer is believed
+// Replies carry no checksum, so noise can change a requested number. The
+// printer accepted every acknowledged line, so a request for last
+// acknowledged + 1 … last sent + 1 is taken at its word. Anything else (a
+// line already acknowledged, or one the history cannot answer) is believed
 // only when the error line before it agrees or the same request comes twice
-// in a row; otherwise it is taken for noise and ignored (a quiet probe will
-// make the printer ask again).
+// in a row; otherwise it is taken for noise and ignored (a quiet probe makes
+// the printer ask again).
 bool DeliveryEngine::plausible_request(long long n, long long requested) {
-    // Replaying from a line the printer already has is safe (it refuses any
-    // N but the one it expects and asks again); only a request the history
-    // cannot answer needs confirmation before it aborts the stream.
-    const bool in_range = history_.contains(n) || n == highest_sent_ + 1;
+    const bool expected = n >= last_acknowledged_n_ + 1 && n <= highest_sent_ + 1;
     const bool corroborated = error_last_line_ && *error_last_line_ + 1 == requested;
     const bool repeated = implausible_request_ == requested;
     error_last_line_.reset();
-    if (in_range || corroborated || repeated) {
+    if (expected || corroborated || repeated) {
         implausible_request_.reset();
         return true;
     }

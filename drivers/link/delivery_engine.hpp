@@ -128,7 +128,7 @@ private:
     void acknowledged(long long n, TimePoint now);
     void restart_deadline(TimePoint now);
     bool plausible_request(long long n, long long requested);
-    void finish_if_drained();
+    void finish_if_drained(TimePoint now);
 
     void handle_ok(const OkReply& ok, TimePoint now);
     void handle_resend(long long n, TimePoint now);
@@ -177,6 +177,10 @@ private:
     // Renumbering: until N0 M110 N0 is acknowledged, a request for the old
     // counter's next number means the M110 was lost.
     std::optional<long long> renumbered_from_;
+    // Something made the credit count doubtful (a resend, a probe, a stray
+    // ok): the stream ends only after a confirming probe is answered.
+    bool credit_uncertain_ = false;
+    bool confirmation_sent_ = false;
 
     // Deadlines and probes.
     std::optional<TimePoint> deadline_;

@@ -55,6 +55,12 @@ struct Harness {
         return e;
     }
     void reply(std::string_view line) { engine.on_line(line, now); }
+    // After a fault the stream ends only once a confirming M105 is answered.
+    void answer_confirmation() {
+        ASSERT_EQ(engine.state(), StreamState::draining);
+        ASSERT_NE(wire.back().find(" M105*"), std::string::npos) << wire.back();
+        reply("ok T:20.0 /0.0");
+    }
     void advance(Duration d) {
         now += d;
         engine.on_tick(now);
@@ -170,6 +176,7 @@ TEST(DeliveryEngine, CoalescesRequestsForTheSameLineFromLinesInFlight) {
     for (int i = 0; i < 20; ++i) h.reply("ok");
     EXPECT_EQ(h.times_sent(1), 2);
     for (long long n = 2; n <= 20; ++n) EXPECT_EQ(h.times_sent(n), n <= 4 ? 2 : 1) << n;  // N2..N4 were behind it
+    h.answer_confirmation();
     EXPECT_EQ(h.engine.state(), StreamState::idle);
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 20);
 }
@@ -208,6 +215,7 @@ TEST(DeliveryEngine, KeepsCreditExactWithoutOkAfterResend) {
     ASSERT_EQ(h.wire.size(), mark + 1);
     EXPECT_EQ(h.wire.back(), encode_line(1, "G1 X1") + "\n");
     for (int i = 0; i < 6; ++i) h.reply("ok");
+    h.answer_confirmation();
     EXPECT_EQ(h.engine.state(), StreamState::idle);
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 6);
     // The next resend does not wait: the dialect is known.
@@ -359,6 +367,7 @@ TEST(DeliveryEngine, AProbeAnswerRecoversALostOkWithoutSkippingOrDoubling) {
     EXPECT_EQ(h.wire.back(), encode_line(3, "G1 X2") + "\n");
     h.reply("ok");
     h.reply("ok");
+    h.answer_confirmation();
     EXPECT_EQ(h.engine.state(), StreamState::idle);
     EXPECT_EQ(h.times_sent(1), 1);
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 3);
@@ -437,6 +446,7 @@ TEST(DeliveryEngine, WaitWithLinesInFlightMeansALostOkAndProbes) {
     h.reply("wait");  // one probe at a time
     EXPECT_EQ(h.times_sent(3), 1);
     h.reply("ok T:20.0 /0.0");
+    h.answer_confirmation();
     EXPECT_EQ(h.engine.state(), StreamState::idle);
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 2);
 }
