@@ -20,6 +20,7 @@ void CellGrid::reset(double cell_size, Vec2 origin) {
     cell_size_ = cell_size;
     origin_ = origin;
     cells_.clear();
+    last_cell_ = -1;
     if (slots_.empty()) {
         slots_.assign(1024, -1);
         keys_.assign(1024, 0);
@@ -95,7 +96,13 @@ Cell& CellGrid::at(int ix, int iy) {
 void CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_index,
                           bool in_plane) {
     if (std::abs(height) > tolerance) return;
-    Cell& cell = at(ix_of(p.x), iy_of(p.y));
+    // Successive samples of a grid usually share a cell: skip the lookup then.
+    int ix = ix_of(p.x), iy = iy_of(p.y);
+    if (last_cell_ < 0 || cells_[static_cast<std::size_t>(last_cell_)].ix != ix ||
+        cells_[static_cast<std::size_t>(last_cell_)].iy != iy) {
+        last_cell_ = static_cast<int>(&at(ix, iy) - cells_.data());
+    }
+    Cell& cell = cells_[static_cast<std::size_t>(last_cell_)];
     if (height <= 0) cell.below = true;
     if (height >= 0) cell.above = true;
     if (in_plane) cell.in_plane = true;

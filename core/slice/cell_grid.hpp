@@ -69,6 +69,7 @@ private:
     std::vector<std::uint64_t> keys_;
     std::vector<int> slots_;  // index into cells_, −1 empty
     std::size_t mask_ = 0;
+    int last_cell_ = -1;  // the cell add_sample() touched last
 };
 
 }  // namespace lamina
