@@ -21,25 +21,31 @@ namespace lamina::cli {
 namespace {
 
 constexpr const char* usage =
-    "mock-printer [--baud N] [--faults SPEC] [--log FILE] [--speed FACTOR] [--advanced-ok] [--rx-buffer BYTES] "
+    "mock-printer [--baud N] [--faults SPEC] [--log FILE] [--speed FACTOR] [--advanced-ok] "
+    "[--rx-buffer BYTES] "
     "[--latency MS]";
 
 void print_help() {
-    std::cout << "usage: lamina " << usage << "\n\n"
-              << "Runs a Marlin 2.1 emulator on a new pseudo-terminal and prints its path (open it like\n"
-                 "/dev/ttyACM0) as the first line of output; serves until SIGINT or SIGTERM.\n\n"
-                 "  --baud N          emulated wire rate, 10 bits per byte (default 115200)\n"
-                 "  --faults SPEC     comma-separated fault plan, e.g. seed=7,rx_flip=0.02,reset_at=5000\n"
-                 "  --log FILE        execution log as JSON lines: {\"n\": 17, \"cmd\": \"G1 X10\", \"t\": 1.234}\n"
-                 "                    per executed command (n null when unnumbered), {\"fault\": \"rx_flip\",\n"
-                 "                    \"at\": 17} per injected fault; t is simulated seconds\n"
-                 "  --speed FACTOR    run motion, dwell, heating and keepalive timing FACTOR times faster\n"
-                 "  --advanced-ok     answer `ok N<line> P<planner free> B<buffer free>` (ADVANCED_OK)\n"
-                 "  --rx-buffer BYTES receive buffer size (default 128; bytes beyond it are dropped)\n"
-                 "  --latency MS      extra one-way delay in each direction (USB latency)\n\n"
-                 "Fault keys (P a probability 0..1, N a line number, K a count):\n"
-              << fault_spec_help()
-              << "Also logged as faults: rx_overflow (the host overran the receive buffer).\n";
+    std::cout
+        << "usage: lamina " << usage << "\n\n"
+        << "Runs a Marlin 2.1 emulator on a new pseudo-terminal and prints its path (open it like\n"
+           "/dev/ttyACM0) as the first line of output; serves until SIGINT or SIGTERM.\n\n"
+           "  --baud N          emulated wire rate, 10 bits per byte (default 115200)\n"
+           "  --faults SPEC     comma-separated fault plan, e.g. "
+           "seed=7,rx_flip=0.02,reset_at=5000\n"
+           "  --log FILE        execution log as JSON lines: {\"n\": 17, \"cmd\": \"G1 X10\", "
+           "\"t\": 1.234}\n"
+           "                    per executed command (n null when unnumbered), {\"fault\": "
+           "\"rx_flip\",\n"
+           "                    \"at\": 17} per injected fault; t is simulated seconds\n"
+           "  --speed FACTOR    run motion, dwell, heating and keepalive timing FACTOR times "
+           "faster\n"
+           "  --advanced-ok     answer `ok N<line> P<planner free> B<buffer free>` (ADVANCED_OK)\n"
+           "  --rx-buffer BYTES receive buffer size (default 128; bytes beyond it are dropped)\n"
+           "  --latency MS      extra one-way delay in each direction (USB latency)\n\n"
+           "Fault keys (P a probability 0..1, N a line number, K a count):\n"
+        << fault_spec_help()
+        << "Also logged as faults: rx_overflow (the host overran the receive buffer).\n";
 }
 
 MockOptions options_from(const Arguments& arguments) {
@@ -50,7 +56,8 @@ MockOptions options_from(const Arguments& arguments) {
     options.speed_factor = arguments.number_or("--speed", 1.0);
     if (!(options.speed_factor > 0)) throw UsageError("--speed: must be a positive factor");
     const long long rx = arguments.integer_or("--rx-buffer", 128);
-    if (rx < 2 || rx > 1 << 20) throw UsageError("--rx-buffer: must be between 2 and 1048576 bytes");
+    if (rx < 2 || rx > 1 << 20)
+        throw UsageError("--rx-buffer: must be between 2 and 1048576 bytes");
     options.rx_buffer_bytes = static_cast<std::size_t>(rx);
     options.added_latency_ms = arguments.number_or("--latency", 0.0);
     if (options.added_latency_ms < 0) throw UsageError("--latency: must not be negative");
@@ -66,14 +73,19 @@ MockOptions options_from(const Arguments& arguments) {
 
 int run(const std::vector<std::string>& args) {
     Arguments arguments;
-    arguments.value("--baud").value("--faults").value("--log").value("--speed").value("--rx-buffer");
+    arguments.value("--baud")
+        .value("--faults")
+        .value("--log")
+        .value("--speed")
+        .value("--rx-buffer");
     arguments.value("--latency").flag("--advanced-ok").flag("--help");
     arguments.parse(args);
     if (arguments.has("--help")) {
         print_help();
         return 0;
     }
-    if (!arguments.positional().empty()) throw UsageError("unexpected argument '" + arguments.positional()[0] + "'");
+    if (!arguments.positional().empty())
+        throw UsageError("unexpected argument '" + arguments.positional()[0] + "'");
     const MockOptions options = options_from(arguments);
 
     std::ofstream log_file;
@@ -102,7 +114,8 @@ int run(const std::vector<std::string>& args) {
     return 0;
 }
 
-const RegisterCommand registration{{"mock-printer", usage, "run a Marlin mock printer on a pty (with faults)", &run}};
+const RegisterCommand registration{
+    {"mock-printer", usage, "run a Marlin mock printer on a pty (with faults)", &run}};
 
 }  // namespace
 }  // namespace lamina::cli

@@ -21,8 +21,12 @@ namespace {
 constexpr const char* usage = "ports [--json] [--watch]";
 
 nlohmann::ordered_json usb_json(const UsbDeviceRecord& d) {
-    return {{"id", format_usb_id(d.vid, d.pid)}, {"serial", d.serial},   {"manufacturer", d.manufacturer},
-            {"product", d.product},              {"bus", d.bus},         {"address", d.address},
+    return {{"id", format_usb_id(d.vid, d.pid)},
+            {"serial", d.serial},
+            {"manufacturer", d.manufacturer},
+            {"product", d.product},
+            {"bus", d.bus},
+            {"address", d.address},
             {"port_path", d.port_path}};
 }
 
@@ -37,7 +41,8 @@ nlohmann::ordered_json report_json(const DiscoveryReport& report) {
     nlohmann::ordered_json ports = nlohmann::ordered_json::array();
     for (const DiscoveredPort& p : report.ports) {
         nlohmann::ordered_json port{{"path", p.port.path}, {"description", p.port.description}};
-        port["usb_id"] = p.port.is_usb ? nlohmann::ordered_json(format_usb_id(p.port.vid, p.port.pid)) : nullptr;
+        port["usb_id"] =
+            p.port.is_usb ? nlohmann::ordered_json(format_usb_id(p.port.vid, p.port.pid)) : nullptr;
         port["usb_serial"] = p.port.serial;
         port["usb"] = p.usb ? usb_json(*p.usb) : nlohmann::ordered_json(nullptr);
         port["matched_by"] = p.matched_by;
@@ -51,8 +56,9 @@ nlohmann::ordered_json report_json(const DiscoveryReport& report) {
         orphans.push_back(std::move(entry));
     }
     return {{"usb_available", report.usb_available},
-            {"fallback_reason", report.fallback_reason.empty() ? nlohmann::ordered_json(nullptr)
-                                                               : nlohmann::ordered_json(report.fallback_reason)},
+            {"fallback_reason", report.fallback_reason.empty()
+                                    ? nlohmann::ordered_json(nullptr)
+                                    : nlohmann::ordered_json(report.fallback_reason)},
             {"ports", ports},
             {"boards_without_port", orphans}};
 }
@@ -64,7 +70,8 @@ void print_text(const DiscoveryReport& report) {
         if (p.port.is_usb) std::cout << "  " << format_usb_id(p.port.vid, p.port.pid);
         if (p.board)
             std::cout << "  " << p.board->name << " [" << to_string(p.board->confidence)
-                      << (p.board->generic_bridge ? ", generic bridge: confirm with M115" : "") << "]";
+                      << (p.board->generic_bridge ? ", generic bridge: confirm with M115" : "")
+                      << "]";
         if (!p.port.serial.empty()) std::cout << "  serial " << p.port.serial;
         if (p.usb) std::cout << "  usb " << p.usb->port_path;
         if (!p.port.description.empty()) std::cout << "  \"" << p.port.description << "\"";
@@ -72,8 +79,8 @@ void print_text(const DiscoveryReport& report) {
     }
     for (const UsbDeviceRecord& d : report.boards_without_port) {
         const KnownBoard* board = find_known_board(d.vid, d.pid);
-        std::cout << "(no port)  " << format_usb_id(d.vid, d.pid) << "  " << (board ? board->name : "")
-                  << "  usb " << d.port_path << "\n";
+        std::cout << "(no port)  " << format_usb_id(d.vid, d.pid) << "  "
+                  << (board ? board->name : "") << "  usb " << d.port_path << "\n";
     }
 }
 
@@ -89,8 +96,8 @@ int watch(bool as_json) {
                 line["board"] = board_json(find_known_board(event.device.vid, event.device.pid));
                 std::cout << line.dump() << std::endl;
             } else {
-                std::cout << kind << "  " << format_usb_id(event.device.vid, event.device.pid) << "  usb "
-                          << event.device.port_path << std::endl;
+                std::cout << kind << "  " << format_usb_id(event.device.vid, event.device.pid)
+                          << "  usb " << event.device.port_path << std::endl;
             }
         },
         why_not);
@@ -109,15 +116,18 @@ int run(const std::vector<std::string>& args) {
     arguments.flag("--json").flag("--watch").flag("--help");
     arguments.parse(args);
     if (arguments.has("--help")) {
-        std::cout << "usage: lamina " << usage << "\n\n"
-                  << "Lists serial ports with the USB device behind each (VID:PID, serial number, USB port\n"
-                     "path) and flags known printer boards (a generic USB-serial bridge is only a hint:\n"
-                     "confirm with M115). Without a USB bus, lists serial ports only.\n"
-                     "  --json   one JSON document instead of text\n"
-                     "  --watch  then print USB arrivals and removals until interrupted\n";
+        std::cout
+            << "usage: lamina " << usage << "\n\n"
+            << "Lists serial ports with the USB device behind each (VID:PID, serial number, USB "
+               "port\n"
+               "path) and flags known printer boards (a generic USB-serial bridge is only a hint:\n"
+               "confirm with M115). Without a USB bus, lists serial ports only.\n"
+               "  --json   one JSON document instead of text\n"
+               "  --watch  then print USB arrivals and removals until interrupted\n";
         return 0;
     }
-    if (!arguments.positional().empty()) throw UsageError("unexpected argument '" + arguments.positional()[0] + "'");
+    if (!arguments.positional().empty())
+        throw UsageError("unexpected argument '" + arguments.positional()[0] + "'");
     const bool as_json = arguments.has("--json");
     const DiscoveryReport report = discover_ports();
     if (as_json) {
@@ -128,7 +138,8 @@ int run(const std::vector<std::string>& args) {
     return arguments.has("--watch") ? watch(as_json) : 0;
 }
 
-const RegisterCommand registration{{"ports", usage, "list serial ports and USB printer boards", &run}};
+const RegisterCommand registration{
+    {"ports", usage, "list serial ports and USB printer boards", &run}};
 
 }  // namespace
 }  // namespace lamina::cli

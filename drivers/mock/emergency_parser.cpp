@@ -9,7 +9,8 @@ bool is_m112_line(const std::string& line) {
     if (pos == std::string::npos) return false;
     if (line[pos] == 'N') {  // skip the line number, as Marlin's EP_N state does
         ++pos;
-        while (pos < line.size() && (line[pos] == '-' || (line[pos] >= '0' && line[pos] <= '9'))) ++pos;
+        while (pos < line.size() && (line[pos] == '-' || (line[pos] >= '0' && line[pos] <= '9')))
+            ++pos;
         while (pos < line.size() && line[pos] == ' ') ++pos;
     }
     if (line.compare(pos, 4, "M112") != 0) return false;

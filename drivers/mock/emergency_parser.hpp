@@ -9,11 +9,11 @@
 namespace lamina {
 
 class EmergencyParser {
-public:
+  public:
     // Feeds one received byte; true when it completed an M112 line.
     bool feed(char c);
 
-private:
+  private:
     std::string line_;  // bounded: only the start of a line matters
 };
 

@@ -33,10 +33,10 @@ struct FaultSpec {
     // spontaneous resend request for a line that arrived intact.
     double busy = 0;
     double resend = 0;
-    int resend_repeat = 1;           // each "Resend: N" sent this many times (Repetier style)
-    bool no_ok_after_resend = false; // omit the "ok" after "Resend: N"
-    bool advanced_ok = false;        // `ok N<n> P<planner free> B<ring free>`
-    double no_timeouts_ms = 0;       // Marlin's NO_TIMEOUTS: "wait" after this long with nothing to do
+    int resend_repeat = 1;            // each "Resend: N" sent this many times (Repetier style)
+    bool no_ok_after_resend = false;  // omit the "ok" after "Resend: N"
+    bool advanced_ok = false;         // `ok N<n> P<planner free> B<ring free>`
+    double no_timeouts_ms = 0;  // Marlin's NO_TIMEOUTS: "wait" after this long with nothing to do
     // At the first arrival of the numbered line with this N:
     std::optional<long long> reset_at;    // reboot (banner, line counter cleared; the line is lost)
     std::optional<long long> vanish_at;   // close the pty master: the host sees a hang-up
@@ -53,14 +53,14 @@ std::string fault_spec_help();
 
 // A reproducible stream of random decisions for one kind of event.
 class FaultDice {
-public:
+  public:
     FaultDice(std::uint64_t seed, std::string_view stream_name);
     // True with probability p; draws nothing when p <= 0.
     bool chance(double p);
     // Uniform in [0, n).
     unsigned pick(unsigned n);
 
-private:
+  private:
     std::mt19937_64 generator_;
 };
 

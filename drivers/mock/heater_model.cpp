@@ -39,8 +39,8 @@ bool Heater::reached(bool heating_only) const {
 
 std::string Heaters::report() const {
     char text[128];
-    std::snprintf(text, sizeof text, "T:%.2f /%.2f B:%.2f /%.2f @:%d B@:%d", hotend.temperature, hotend.target,
-                  bed.temperature, bed.target, hotend.power(), bed.power());
+    std::snprintf(text, sizeof text, "T:%.2f /%.2f B:%.2f /%.2f @:%d B@:%d", hotend.temperature,
+                  hotend.target, bed.temperature, bed.target, hotend.power(), bed.power());
     return text;
 }
 

@@ -11,7 +11,7 @@ namespace lamina {
 struct Heater {
     double temperature;
     double target = 0;
-    double heat_rate_per_s;   // °C per second while below target
+    double heat_rate_per_s;  // °C per second while below target
     double cool_time_constant_s;
     double ambient;
 

@@ -35,9 +35,9 @@ std::string command_word(const std::string& text) {
 // Commands a stock Marlin build accepts that change nothing the mock models.
 const std::set<std::string>& harmless_commands() {
     static const std::set<std::string> words = {
-        "G21", "M17", "M18", "M84", "M117", "M118", "M201", "M203", "M204", "M205", "M220",
-        "M221", "M300", "M302", "M420", "M500", "M501", "M503", "M900", "M75", "M76", "M77",
-        "M106", "M107", "M73", "T0", "M108", "M410", "M31", "M42", "M140.1"};
+        "G21",  "M17",  "M18",  "M84",  "M117", "M118", "M201", "M203", "M204",  "M205", "M220",
+        "M221", "M300", "M302", "M420", "M500", "M501", "M503", "M900", "M75",   "M76",  "M77",
+        "M106", "M107", "M73",  "T0",   "M108", "M410", "M31",  "M42",  "M140.1"};
     return words;
 }
 
@@ -113,8 +113,9 @@ void MarlinFirmware::begin_command(Execution& e, double now) {
     } else if (w == "M114") {
         const AxisPosition& p = planner_.position();
         char text[160];
-        std::snprintf(text, sizeof text, "X:%.2f Y:%.2f Z:%.2f E:%.2f Count X:%ld Y:%ld Z:%ld", p.x, p.y, p.z, p.e,
-                      std::lround(p.x * 80), std::lround(p.y * 80), std::lround(p.z * 400));
+        std::snprintf(text, sizeof text, "X:%.2f Y:%.2f Z:%.2f E:%.2f Count X:%ld Y:%ld Z:%ld", p.x,
+                      p.y, p.z, p.e, std::lround(p.x * 80), std::lround(p.y * 80),
+                      std::lround(p.z * 400));
         send(text);
     } else if (w == "M115") {
         send_firmware_info();
@@ -129,28 +130,28 @@ bool MarlinFirmware::try_finish(Execution& e, double now) {
     if (now < e.busy_until) return false;
     if (e.wait != Wait::none && e.wait != Wait::planner_slot) planner_.expect_pause();
     switch (e.wait) {
-    case Wait::none:
-        return true;
-    case Wait::planner_slot:
-        if (planner_.full()) return false;
-        planner_.add_move(parse_words(e.command.text), now);
-        return true;
-    case Wait::planner_empty:
-        return planner_.empty();
-    case Wait::until_time:
-        if (e.until < 0) {
-            if (!planner_.empty()) return false;
-            e.until = now + e.duration;
-            if (e.word == "G28") planner_.home();
-        }
-        return now >= e.until;
-    case Wait::heater:
-        if (e.heater->reached(e.heating_only) || e.heater->target <= 0) return true;
-        if (now >= e.next_report) {
-            send(temperature_line(heaters_, " W:?"));
-            e.next_report += 1.0;
-        }
-        return false;
+        case Wait::none:
+            return true;
+        case Wait::planner_slot:
+            if (planner_.full()) return false;
+            planner_.add_move(parse_words(e.command.text), now);
+            return true;
+        case Wait::planner_empty:
+            return planner_.empty();
+        case Wait::until_time:
+            if (e.until < 0) {
+                if (!planner_.empty()) return false;
+                e.until = now + e.duration;
+                if (e.word == "G28") planner_.home();
+            }
+            return now >= e.until;
+        case Wait::heater:
+            if (e.heater->reached(e.heating_only) || e.heater->target <= 0) return true;
+            if (now >= e.next_report) {
+                send(temperature_line(heaters_, " W:?"));
+                e.next_report += 1.0;
+            }
+            return false;
     }
     return true;
 }
@@ -172,7 +173,8 @@ void MarlinFirmware::finish(double now) {
 }
 
 void MarlinFirmware::keepalive(Execution& e, double now) {
-    if (e.wait == Wait::heater && now >= e.busy_until) return;  // M109/M190 report temperatures instead
+    if (e.wait == Wait::heater && now >= e.busy_until)
+        return;  // M109/M190 report temperatures instead
     while (now >= e.next_keepalive) {
         send("echo:busy: processing");
         e.next_keepalive += keepalive_interval_s;
@@ -184,35 +186,57 @@ double MarlinFirmware::wake_of(const Execution& e) const {
     double wake = e.next_keepalive;
     if (clock_ < e.busy_until) return std::min(wake, e.busy_until);
     switch (e.wait) {
-    case Wait::none:
-        return clock_;
-    case Wait::planner_slot:
-        return std::min(wake, planner_.next_slot_time());
-    case Wait::planner_empty:
-        return std::min(wake, planner_.drain_time());
-    case Wait::until_time:
-        return std::min(wake, e.until >= 0 ? e.until : planner_.drain_time());
-    case Wait::heater: {
-        const Heater& h = *e.heater;
-        double reach = never;
-        if (h.temperature < h.target - 1.0) reach = clock_ + (h.target - 1.0 - h.temperature) / h.heat_rate_per_s;
-        else reach = clock_ + 0.25;  // cooling towards an R target: look again soon
-        return std::min(reach, e.next_report);
-    }
+        case Wait::none:
+            return clock_;
+        case Wait::planner_slot:
+            return std::min(wake, planner_.next_slot_time());
+        case Wait::planner_empty:
+            return std::min(wake, planner_.drain_time());
+        case Wait::until_time:
+            return std::min(wake, e.until >= 0 ? e.until : planner_.drain_time());
+        case Wait::heater: {
+            const Heater& h = *e.heater;
+            double reach = never;
+            if (h.temperature < h.target - 1.0)
+                reach = clock_ + (h.target - 1.0 - h.temperature) / h.heat_rate_per_s;
+            else
+                reach = clock_ + 0.25;  // cooling towards an R target: look again soon
+            return std::min(reach, e.next_report);
+        }
     }
     return wake;
 }
 
 void MarlinFirmware::send_firmware_info() {
-    send("FIRMWARE_NAME:Marlin 2.1.2.1 (Jul 19 2023 12:00:00) SOURCE_CODE_URL:github.com/MarlinFirmware/Marlin "
-         "PROTOCOL_VERSION:1.0 MACHINE_TYPE:Lamina Mock Printer EXTRUDER_COUNT:1 "
-         "UUID:cede2a2f-41a2-4748-9b12-c55c62f367ff");
-    const char* caps[] = {"SERIAL_XON_XOFF:0", "BINARY_FILE_TRANSFER:0", "EEPROM:0", "VOLUMETRIC:1",
-                          "AUTOREPORT_POS:0", "AUTOREPORT_TEMP:1", "PROGRESS:0", "PRINT_JOB:1",
-                          "AUTOLEVEL:0", "RUNOUT:0", "Z_PROBE:0", "LEVELING_DATA:0", "BUILD_PERCENT:1",
-                          "SOFTWARE_POWER:0", "TOGGLE_LIGHTS:0", "CASE_LIGHT_BRIGHTNESS:0",
-                          "EMERGENCY_PARSER:1", "HOST_ACTION_COMMANDS:0", "PROMPT_SUPPORT:0", "SDCARD:0",
-                          "THERMAL_PROTECTION:1", "MOTION_MODES:0", "ARCS:1", "BABYSTEPPING:0"};
+    send(
+        "FIRMWARE_NAME:Marlin 2.1.2.1 (Jul 19 2023 12:00:00) "
+        "SOURCE_CODE_URL:github.com/MarlinFirmware/Marlin "
+        "PROTOCOL_VERSION:1.0 MACHINE_TYPE:Lamina Mock Printer EXTRUDER_COUNT:1 "
+        "UUID:cede2a2f-41a2-4748-9b12-c55c62f367ff");
+    const char* caps[] = {"SERIAL_XON_XOFF:0",
+                          "BINARY_FILE_TRANSFER:0",
+                          "EEPROM:0",
+                          "VOLUMETRIC:1",
+                          "AUTOREPORT_POS:0",
+                          "AUTOREPORT_TEMP:1",
+                          "PROGRESS:0",
+                          "PRINT_JOB:1",
+                          "AUTOLEVEL:0",
+                          "RUNOUT:0",
+                          "Z_PROBE:0",
+                          "LEVELING_DATA:0",
+                          "BUILD_PERCENT:1",
+                          "SOFTWARE_POWER:0",
+                          "TOGGLE_LIGHTS:0",
+                          "CASE_LIGHT_BRIGHTNESS:0",
+                          "EMERGENCY_PARSER:1",
+                          "HOST_ACTION_COMMANDS:0",
+                          "PROMPT_SUPPORT:0",
+                          "SDCARD:0",
+                          "THERMAL_PROTECTION:1",
+                          "MOTION_MODES:0",
+                          "ARCS:1",
+                          "BABYSTEPPING:0"};
     for (const char* cap : caps) send(std::string("Cap:") + cap);
     send(std::string("Cap:ADVANCED_OK:") + (config_.advanced_ok ? "1" : "0"));
 }

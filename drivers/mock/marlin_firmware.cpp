@@ -100,9 +100,12 @@ double MarlinFirmware::next_wake() const {
     constexpr double never = std::numeric_limits<double>::infinity();
     if (!powered_ || halted_ || silent_) return never;
     double wake = autoreport_interval_ > 0 ? next_autoreport_ : never;
-    if (executing_) wake = std::min(wake, wake_of(*executing_));
-    else if (!ring_.empty()) wake = clock_;
-    else if (config_.faults.no_timeouts_ms > 0) wake = std::min(wake, last_activity_ + config_.faults.no_timeouts_ms / 1000.0);
+    if (executing_)
+        wake = std::min(wake, wake_of(*executing_));
+    else if (!ring_.empty())
+        wake = clock_;
+    else if (config_.faults.no_timeouts_ms > 0)
+        wake = std::min(wake, last_activity_ + config_.faults.no_timeouts_ms / 1000.0);
     return wake;
 }
 

@@ -36,14 +36,14 @@ struct FirmwareConfig {
 struct FirmwareEvents {
     std::function<void(const std::string& line)> send;  // a reply line, without "\n"
     std::function<void(const MockLogEntry& entry)> log;
-    std::function<void()> vanish;                         // the device disappears
+    std::function<void()> vanish;  // the device disappears
 };
 
 // " T:21.00 /0.00 B:20.50 /0.00 @:0 B@:0" + suffix, as Marlin prints it.
 std::string temperature_line(const Heaters& heaters, const char* suffix);
 
 class MarlinFirmware {
-public:
+  public:
     static constexpr double keepalive_interval_s = 2.0;  // DEFAULT_KEEPALIVE_INTERVAL
     static constexpr double busy_fault_s = 5.0;
     static constexpr double homing_time_s = 2.0;
@@ -69,7 +69,7 @@ public:
     long long overflowed_bytes() const { return overflowed_bytes_; }
     long long planner_underruns() const { return underruns_before_boot_ + planner_.underruns(); }
 
-private:
+  private:
     struct QueuedCommand {
         std::optional<long long> n;
         std::string text;
@@ -77,22 +77,23 @@ private:
     enum class Wait { none, planner_slot, planner_empty, until_time, heater };
     struct Execution {
         QueuedCommand command;
-        std::string word;             // "G1", "M109", …
+        std::string word;  // "G1", "M109", …
         Wait wait = Wait::none;
-        double busy_until = 0;        // a busy-period fault holds the command first
-        double until = -1;            // for Wait::until_time, once the planner is empty
-        double duration = 0;          // G4 dwell / G28 homing time
-        Heater* heater = nullptr;     // for Wait::heater
+        double busy_until = 0;     // a busy-period fault holds the command first
+        double until = -1;         // for Wait::until_time, once the planner is empty
+        double duration = 0;       // G4 dwell / G28 homing time
+        Heater* heater = nullptr;  // for Wait::heater
         bool heating_only = true;
-        double next_report = 0;       // temperature line while waiting for a heater
-        double next_keepalive = 0;    // "echo:busy: processing"
+        double next_report = 0;     // temperature line while waiting for a heater
+        double next_keepalive = 0;  // "echo:busy: processing"
         bool send_ok = true;
     };
 
     // Receive side (marlin_firmware.cpp).
     void read_serial_lines(double now);
     void handle_line(const std::string& line, double now);
-    bool line_fault_fires(const std::optional<long long>& at, long long n, bool& done, const char* name);
+    bool line_fault_fires(const std::optional<long long>& at, long long n, bool& done,
+                          const char* name);
     void line_error(LineCheck::Verdict verdict);
     void kill(double now);
     void send(const std::string& line);

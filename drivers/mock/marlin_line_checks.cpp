@@ -56,7 +56,8 @@ std::string command_text(std::string_view line, bool numbered) {
         while (pos < line.size() && line[pos] >= '0' && line[pos] <= '9') ++pos;
     }
     std::string_view rest = line.substr(pos);
-    if (std::size_t star = rest.rfind('*'); star != std::string_view::npos) rest = rest.substr(0, star);
+    if (std::size_t star = rest.rfind('*'); star != std::string_view::npos)
+        rest = rest.substr(0, star);
     return trimmed(rest);
 }
 
@@ -76,7 +77,8 @@ LineCheck check_marlin_line(std::string_view raw, long long last_n) {
     const char* number_at = text.c_str();
     if (result.is_m110) {
         // "N0 M110 N5": the N after M110 is the new number.
-        if (const char* second = std::strchr(text.c_str() + text.find("M110") + 4, 'N')) number_at = second;
+        if (const char* second = std::strchr(text.c_str() + text.find("M110") + 4, 'N'))
+            number_at = second;
     }
     const long long n = std::strtoll(number_at + 1, nullptr, 10);
     result.new_last_n = n;
@@ -89,21 +91,22 @@ LineCheck check_marlin_line(std::string_view raw, long long last_n) {
         result.verdict = LineCheck::Verdict::no_checksum;
         return result;
     }
-    if (std::strtol(text.c_str() + star + 1, nullptr, 10) != xor_checksum(std::string_view(text).substr(0, star)))
+    if (std::strtol(text.c_str() + star + 1, nullptr, 10) !=
+        xor_checksum(std::string_view(text).substr(0, star)))
         result.verdict = LineCheck::Verdict::checksum_mismatch;
     return result;
 }
 
 const char* marlin_error_text(LineCheck::Verdict verdict) {
     switch (verdict) {
-    case LineCheck::Verdict::wrong_line_number:
-        return "Line Number is not Last Line Number+1, Last Line: ";
-    case LineCheck::Verdict::no_checksum:
-        return "No Checksum with line number, Last Line: ";
-    case LineCheck::Verdict::checksum_mismatch:
-        return "checksum mismatch, Last Line: ";
-    case LineCheck::Verdict::accepted:
-        break;
+        case LineCheck::Verdict::wrong_line_number:
+            return "Line Number is not Last Line Number+1, Last Line: ";
+        case LineCheck::Verdict::no_checksum:
+            return "No Checksum with line number, Last Line: ";
+        case LineCheck::Verdict::checksum_mismatch:
+            return "checksum mismatch, Last Line: ";
+        case LineCheck::Verdict::accepted:
+            break;
     }
     return "";
 }

@@ -17,13 +17,13 @@ inline constexpr std::size_t marlin_max_cmd_size = 96;
 
 // Collects characters into lines the way Marlin's serial reader does.
 class MarlinLineReader {
-public:
+  public:
     // Feeds one character; returns a complete, non-empty line at CR/LF.
     std::optional<std::string> feed(char c);
     // Forgets a half-received line (after an error drains the buffer).
     void clear();
 
-private:
+  private:
     std::string buffer_;
     bool in_comment_ = false;
 };
@@ -34,7 +34,7 @@ struct LineCheck {
     std::optional<long long> n;  // the line's own number when it had one
     long long new_last_n = 0;    // what Marlin's last_N becomes when accepted (M110: its N)
     bool is_m110 = false;
-    std::string command;         // the text without N and checksum, trimmed: "G1 X10"
+    std::string command;  // the text without N and checksum, trimmed: "G1 X10"
 };
 
 // Checks a line from MarlinLineReader against the last accepted number.

@@ -30,7 +30,9 @@ FirmwareConfig firmware_config(const MockOptions& options, const FaultSpec& faul
     return config;
 }
 
-bool is_line_end(char c) { return c == '\n' || c == '\r'; }
+bool is_line_end(char c) {
+    return c == '\n' || c == '\r';
+}
 
 // A single-bit flip of `c` that creates no CR/LF, NUL or backspace (which
 // Marlin would treat as structure rather than as a corrupted character).
@@ -62,14 +64,17 @@ MockEngine::MockEngine(asio::io_context& io, MockOptions options)
                                [this] { vanish(); }}) {
     if (!(options_.speed_factor > 0) || !std::isfinite(options_.speed_factor))
         throw std::invalid_argument("mock printer: speed factor must be positive");
-    if (options_.rx_buffer_bytes < 2) throw std::invalid_argument("mock printer: rx buffer must be at least 2 bytes");
+    if (options_.rx_buffer_bytes < 2)
+        throw std::invalid_argument("mock printer: rx buffer must be at least 2 bytes");
     PtyPair pair = open_pty_pair();
     slave_path_ = pair.slave_path;
     pair.slave.reset();  // the master now reports a hang-up until the host opens the slave
     master_.assign(pair.master.release());
 }
 
-void MockEngine::begin() { watch_for_host(); }
+void MockEngine::begin() {
+    watch_for_host();
+}
 
 double MockEngine::real_now() const {
     return std::chrono::duration<double>(Clock::now() - start_).count();
@@ -111,7 +116,8 @@ void MockEngine::watch_for_host() {
     if (stopped_) return;
     pollfd probe{master_.native_handle(), 0, 0};
     if (::poll(&probe, 1, 0) >= 0 && !(probe.revents & POLLHUP)) return host_opened();
-    host_timer_.expires_after(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(host_poll_s)));
+    host_timer_.expires_after(
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(host_poll_s)));
     host_timer_.async_wait([self = shared_from_this()](asio::error_code ec) {
         if (!ec) self->watch_for_host();
     });
@@ -139,11 +145,12 @@ void MockEngine::host_closed() {
 
 void MockEngine::read_more() {
     if (stopped_ || !host_connected_) return;
-    master_.async_read_some(asio::buffer(read_buffer_), [self = shared_from_this()](asio::error_code ec,
-                                                                                   std::size_t n) {
+    master_.async_read_some(asio::buffer(read_buffer_), [self = shared_from_this()](
+                                                            asio::error_code ec, std::size_t n) {
         if (self->stopped_ || ec == asio::error::operation_aborted) return;
         if (ec) return self->host_closed();  // EIO: the host closed the slave
-        self->wire_in_.push_back(Chunk{self->real_now() + self->latency_, std::string(self->read_buffer_.data(), n)});
+        self->wire_in_.push_back(
+            Chunk{self->real_now() + self->latency_, std::string(self->read_buffer_.data(), n)});
         self->tick();
         self->read_more();
     });
@@ -184,7 +191,8 @@ void MockEngine::schedule() {
     const double firmware_wake = firmware_.next_wake();
     if (std::isfinite(firmware_wake)) wake = std::min(wake, firmware_wake / options_.speed_factor);
     if (!std::isfinite(wake)) return;
-    timer_.expires_at(start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wake)));
+    timer_.expires_at(
+        start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wake)));
     timer_.async_wait([self = shared_from_this()](asio::error_code ec) {
         if (!ec) self->tick();
     });
@@ -230,7 +238,8 @@ void MockEngine::land_byte(char c, double when) {
             const long long at = !wire_line_.empty() && wire_line_[0] == 'N'
                                      ? std::strtoll(wire_line_.c_str() + 1, nullptr, 10)
                                      : firmware_.last_line_number() + 1;
-            for (const char* name : wire_faults_) append_log(MockLogEntry{std::nullopt, "", t, name, at});
+            for (const char* name : wire_faults_)
+                append_log(MockLogEntry{std::nullopt, "", t, name, at});
         }
         wire_faults_.clear();
         wire_line_.clear();
@@ -273,7 +282,9 @@ void MockEngine::queue_reply(const std::string& line) {
         c = flipped(c, tx_dice_);
         flipped_any = true;
     }
-    if (flipped_any) append_log(MockLogEntry{std::nullopt, "", sim(event_time_), "tx_flip", firmware_.last_line_number()});
+    if (flipped_any)
+        append_log(MockLogEntry{std::nullopt, "", sim(event_time_), "tx_flip",
+                                firmware_.last_line_number()});
     const double start = std::max(event_time_ + latency_, reply_clock_);
     reply_clock_ = start + static_cast<double>(bytes.size()) * byte_time_;
     replies_.push_back(Outgoing{reply_clock_, std::move(bytes)});
@@ -288,20 +299,23 @@ void MockEngine::flush_replies(double now) {
     write_buffer_.swap(write_pending_);
     write_pending_.clear();
     writing_ = true;
-    asio::async_write(master_, asio::buffer(write_buffer_), [self = shared_from_this()](asio::error_code ec, std::size_t) {
-        self->writing_ = false;
-        self->write_buffer_.clear();
-        if (ec || self->stopped_) return;
-        self->flush_replies(self->real_now());
-    });
+    asio::async_write(master_, asio::buffer(write_buffer_),
+                      [self = shared_from_this()](asio::error_code ec, std::size_t) {
+                          self->writing_ = false;
+                          self->write_buffer_.clear();
+                          if (ec || self->stopped_) return;
+                          self->flush_replies(self->real_now());
+                      });
 }
 
 void MockEngine::append_log(const MockLogEntry& entry) {
     {
         std::lock_guard lock(log_mutex_);
         log_.push_back(entry);
-        if (entry.is_fault()) ++stats_.faults_logged;
-        else ++stats_.commands_executed;
+        if (entry.is_fault())
+            ++stats_.faults_logged;
+        else
+            ++stats_.commands_executed;
     }
     if (log_callback_) log_callback_(entry);
 }
@@ -311,6 +325,8 @@ std::vector<MockLogEntry> MockEngine::log() const {
     return log_;
 }
 
-void MockEngine::on_log(std::function<void(const MockLogEntry&)> callback) { log_callback_ = std::move(callback); }
+void MockEngine::on_log(std::function<void(const MockLogEntry&)> callback) {
+    log_callback_ = std::move(callback);
+}
 
 }  // namespace lamina

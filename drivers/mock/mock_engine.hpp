@@ -27,9 +27,9 @@
 namespace lamina {
 
 class MockEngine : public std::enable_shared_from_this<MockEngine> {
-public:
+  public:
     MockEngine(asio::io_context& io, MockOptions options);  // creates the pty
-    void begin();                                            // starts watching for the host
+    void begin();                                           // starts watching for the host
     void stop();
 
     const std::string& pty_path() const { return slave_path_; }
@@ -37,7 +37,7 @@ public:
     void on_log(std::function<void(const MockLogEntry&)> callback);
     MockStats stats() const;
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     struct Chunk {
         double arrival;  // real seconds since start
@@ -85,12 +85,13 @@ private:
     bool vanishing_ = false;  // vanish fault: closing in a moment, nothing more happens
     bool host_connected_ = false;
     double boot_at_ = -1;
-    double event_time_ = 0;  // real time of what the firmware is reacting to (replies leave from here)
+    double event_time_ =
+        0;  // real time of what the firmware is reacting to (replies leave from here)
     std::array<char, 4096> read_buffer_{};
     std::deque<Chunk> wire_in_;
     double last_landing_ = 0;
-    std::string wire_line_;            // the current line as the host sent it
-    bool wire_line_faulted_ = false;   // at most one rx fault per line
+    std::string wire_line_;           // the current line as the host sent it
+    bool wire_line_faulted_ = false;  // at most one rx fault per line
     std::vector<const char*> wire_faults_;
     std::deque<Outgoing> replies_;
     double reply_clock_ = 0;

@@ -42,22 +42,36 @@ MockPrinter::MockPrinter(asio::io_context& io, MockOptions options)
     engine_->begin();
 }
 
-MockPrinter::~MockPrinter() { engine_->stop(); }
+MockPrinter::~MockPrinter() {
+    engine_->stop();
+}
 
-const std::string& MockPrinter::pty_path() const { return engine_->pty_path(); }
-std::vector<MockLogEntry> MockPrinter::log() const { return engine_->log(); }
+const std::string& MockPrinter::pty_path() const {
+    return engine_->pty_path();
+}
+std::vector<MockLogEntry> MockPrinter::log() const {
+    return engine_->log();
+}
 
 void MockPrinter::write_log_jsonl(std::ostream& out) const {
     for (const MockLogEntry& entry : engine_->log()) out << to_json_line(entry) << "\n";
 }
 
-void MockPrinter::on_log(std::function<void(const MockLogEntry&)> callback) { engine_->on_log(std::move(callback)); }
-void MockPrinter::stop() { engine_->stop(); }
-MockStats MockPrinter::stats() const { return engine_->stats(); }
+void MockPrinter::on_log(std::function<void(const MockLogEntry&)> callback) {
+    engine_->on_log(std::move(callback));
+}
+void MockPrinter::stop() {
+    engine_->stop();
+}
+MockStats MockPrinter::stats() const {
+    return engine_->stats();
+}
 
 MockPrinterThread::MockPrinterThread(MockOptions options) : options_(std::move(options)) {}
 
-MockPrinterThread::~MockPrinterThread() { stop(); }
+MockPrinterThread::~MockPrinterThread() {
+    stop();
+}
 
 void MockPrinterThread::start() {
     if (printer_) return;
@@ -90,10 +104,13 @@ std::vector<MockLogEntry> MockPrinterThread::executed() const {
     return commands;
 }
 
-MockStats MockPrinterThread::stats() const { return printer_ ? printer_->stats() : MockStats{}; }
+MockStats MockPrinterThread::stats() const {
+    return printer_ ? printer_->stats() : MockStats{};
+}
 
-bool MockPrinterThread::wait_until(const std::function<bool(const std::vector<MockLogEntry>&)>& done,
-                                   std::chrono::milliseconds timeout) const {
+bool MockPrinterThread::wait_until(
+    const std::function<bool(const std::vector<MockLogEntry>&)>& done,
+    std::chrono::milliseconds timeout) const {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (true) {
         if (done(log())) return true;

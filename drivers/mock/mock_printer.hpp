@@ -30,14 +30,15 @@
 namespace lamina {
 
 struct MockOptions {
-    unsigned baud = 115200;         // emulated wire rate (10 bits per byte), both directions
-    double speed_factor = 1;        // motion, dwell, heating and busy timing run this much faster
-    std::string faults;             // fault spec, e.g. "seed=7,rx_flip=0.02" (see fault_spec.hpp)
+    unsigned baud = 115200;   // emulated wire rate (10 bits per byte), both directions
+    double speed_factor = 1;  // motion, dwell, heating and busy timing run this much faster
+    std::string faults;       // fault spec, e.g. "seed=7,rx_flip=0.02" (see fault_spec.hpp)
     std::size_t rx_buffer_bytes = 128;  // Marlin RX_BUFFER_SIZE: bytes beyond it are dropped
-    int command_ring = 4;           // Marlin BUFSIZE
-    int planner_moves = 16;         // Marlin BLOCK_BUFFER_SIZE
-    double added_latency_ms = 0;    // extra one-way delay (USB latency) in each direction
-    bool advanced_ok = false;       // `ok N<line> P<planner free> B<ring free>` (also fault key advanced_ok)
+    int command_ring = 4;               // Marlin BUFSIZE
+    int planner_moves = 16;             // Marlin BLOCK_BUFFER_SIZE
+    double added_latency_ms = 0;        // extra one-way delay (USB latency) in each direction
+    bool advanced_ok =
+        false;  // `ok N<line> P<planner free> B<ring free>` (also fault key advanced_ok)
 };
 
 // One line of the execution log. A command: n (nullopt when it was sent
@@ -57,8 +58,9 @@ struct MockLogEntry {
 // Counters for benchmarks and tests.
 struct MockStats {
     long long commands_executed = 0;
-    long long faults_logged = 0;      // rx_overflow included
-    long long planner_underruns = 0;  // the planner ran dry between two moves (a pause in the print)
+    long long faults_logged = 0;  // rx_overflow included
+    long long planner_underruns =
+        0;  // the planner ran dry between two moves (a pause in the print)
     long long rx_overflow_bytes = 0;  // dropped because the host overran the receive buffer
 };
 
@@ -68,7 +70,7 @@ std::string to_json_line(const MockLogEntry& entry);
 class MockEngine;
 
 class MockPrinter {
-public:
+  public:
     // Creates the pty pair and starts serving at once. Throws
     // std::invalid_argument for a bad fault spec and TransportError when no
     // pty can be made.
@@ -88,13 +90,13 @@ public:
     // Stops serving and closes the pty (on the io_context thread).
     void stop();
 
-private:
+  private:
     std::shared_ptr<MockEngine> engine_;
 };
 
 // A MockPrinter on its own io_context and thread, for tests.
 class MockPrinterThread {
-public:
+  public:
     explicit MockPrinterThread(MockOptions options = {});
     ~MockPrinterThread();  // stops
     MockPrinterThread(const MockPrinterThread&) = delete;
@@ -111,7 +113,7 @@ public:
     std::vector<MockLogEntry> executed() const;
     MockStats stats() const;
 
-private:
+  private:
     MockOptions options_;
     asio::io_context io_;
     std::unique_ptr<MockPrinter> printer_;

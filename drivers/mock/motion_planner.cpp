@@ -8,7 +8,9 @@
 
 namespace lamina {
 
-bool GcodeWords::has(char letter) const { return present[letter - 'A']; }
+bool GcodeWords::has(char letter) const {
+    return present[letter - 'A'];
+}
 
 double GcodeWords::get(char letter, double fallback) const {
     return present[letter - 'A'] ? values[letter - 'A'] : fallback;
@@ -38,8 +40,12 @@ void MotionPlanner::advance(double now) {
     while (!end_times_.empty() && end_times_.front() <= now) end_times_.pop_front();
 }
 
-double MotionPlanner::next_slot_time() const { return end_times_.empty() ? 0 : end_times_.front(); }
-double MotionPlanner::drain_time() const { return end_times_.empty() ? 0 : end_times_.back(); }
+double MotionPlanner::next_slot_time() const {
+    return end_times_.empty() ? 0 : end_times_.front();
+}
+double MotionPlanner::drain_time() const {
+    return end_times_.empty() ? 0 : end_times_.back();
+}
 
 double MotionPlanner::add_move(const GcodeWords& words, double now) {
     if (words.has('F') && words.get('F', 0) > 0) feed_rate_ = words.get('F', feed_rate_);
@@ -52,7 +58,8 @@ double MotionPlanner::add_move(const GcodeWords& words, double now) {
     target.y = axis('Y', position_.y, absolute_xyz_);
     target.z = axis('Z', position_.z, absolute_xyz_);
     target.e = axis('E', position_.e, absolute_e_);
-    const double dx = target.x - position_.x, dy = target.y - position_.y, dz = target.z - position_.z;
+    const double dx = target.x - position_.x, dy = target.y - position_.y,
+                 dz = target.z - position_.z;
     double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
     if (distance < 1e-9) distance = std::abs(target.e - position_.e);  // extrude-only move
     position_ = target;

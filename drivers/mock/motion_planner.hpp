@@ -24,7 +24,7 @@ struct GcodeWords {
 GcodeWords parse_words(const std::string& command);  // skips the command word itself
 
 class MotionPlanner {
-public:
+  public:
     explicit MotionPlanner(int capacity);
 
     // Drops finished moves; call with the current time before asking.
@@ -52,7 +52,7 @@ public:
     // receiving: a starved planner means a pause in the print.
     long long underruns() const { return underruns_; }
 
-private:
+  private:
     int capacity_;
     std::deque<double> end_times_;
     double last_end_ = 0;

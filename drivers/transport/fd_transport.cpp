@@ -21,7 +21,7 @@ std::string describe_device_error(int error_value, const std::string& category_m
 }
 
 class FdTransport::State : public std::enable_shared_from_this<FdTransport::State> {
-public:
+  public:
     State(asio::io_context& io, UniqueFd fd, std::string description)
         : descriptor_(io, fd.release()), description_(std::move(description)) {}
 
@@ -35,7 +35,8 @@ public:
     void enqueue(std::string bytes, bool urgent) {
         if (!open_ || bytes.empty()) return;
         if (urgent) {
-            queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(urgent_count_), std::move(bytes));
+            queue_.insert(queue_.begin() + static_cast<std::ptrdiff_t>(urgent_count_),
+                          std::move(bytes));
             ++urgent_count_;
         } else {
             queue_.push_back(std::move(bytes));
@@ -62,13 +63,14 @@ public:
     bool is_open() const { return open_; }
     const std::string& description() const { return description_; }
 
-private:
+  private:
     void read_more() {
         if (!open_ || !on_bytes_) return;
-        descriptor_.async_read_some(asio::buffer(read_buffer_),
-                                    [self = shared_from_this()](asio::error_code ec, std::size_t n) {
-                                        self->on_read(ec, n);
-                                    });
+        descriptor_.async_read_some(
+            asio::buffer(read_buffer_),
+            [self = shared_from_this()](asio::error_code ec, std::size_t n) {
+                self->on_read(ec, n);
+            });
     }
 
     void on_read(asio::error_code ec, std::size_t n) {
@@ -121,16 +123,30 @@ private:
 FdTransport::FdTransport(asio::io_context& io, UniqueFd fd, std::string description)
     : state_(std::make_shared<State>(io, std::move(fd), std::move(description))) {}
 
-FdTransport::~FdTransport() { state_->close(); }
+FdTransport::~FdTransport() {
+    state_->close();
+}
 
 void FdTransport::start(BytesHandler on_bytes, ClosedHandler on_closed) {
     state_->start(std::move(on_bytes), std::move(on_closed));
 }
-void FdTransport::write(std::string bytes) { state_->enqueue(std::move(bytes), false); }
-void FdTransport::write_urgent(std::string bytes) { state_->enqueue(std::move(bytes), true); }
-std::size_t FdTransport::pending_bytes() const { return state_->pending_bytes(); }
-void FdTransport::close() { state_->close(); }
-bool FdTransport::is_open() const { return state_->is_open(); }
-std::string FdTransport::describe() const { return state_->description(); }
+void FdTransport::write(std::string bytes) {
+    state_->enqueue(std::move(bytes), false);
+}
+void FdTransport::write_urgent(std::string bytes) {
+    state_->enqueue(std::move(bytes), true);
+}
+std::size_t FdTransport::pending_bytes() const {
+    return state_->pending_bytes();
+}
+void FdTransport::close() {
+    state_->close();
+}
+bool FdTransport::is_open() const {
+    return state_->is_open();
+}
+std::string FdTransport::describe() const {
+    return state_->description();
+}
 
 }  // namespace lamina

@@ -48,16 +48,16 @@ void set_dtr(int fd, bool high, const SerialOptions& options) {
 
 void apply_dtr_policy(int fd, const SerialOptions& options) {
     switch (options.dtr) {
-    case DtrPolicy::keep:
-        return;
-    case DtrPolicy::assert_high:
-        set_dtr(fd, true, options);
-        return;
-    case DtrPolicy::pulse_reset:
-        set_dtr(fd, false, options);
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        set_dtr(fd, true, options);
-        return;
+        case DtrPolicy::keep:
+            return;
+        case DtrPolicy::assert_high:
+            set_dtr(fd, true, options);
+            return;
+        case DtrPolicy::pulse_reset:
+            set_dtr(fd, false, options);
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            set_dtr(fd, true, options);
+            return;
     }
 }
 
@@ -74,7 +74,8 @@ std::unique_ptr<Transport> open_serial_port(asio::io_context& io, const SerialOp
     if (options.baud == 0) throw TransportError(options.path + ": baud rate must be positive");
     UniqueFd fd(::open(options.path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
     if (!fd.valid()) {
-        if (errno == EBUSY) throw TransportError(options.path + ": already in use by another program (exclusive)");
+        if (errno == EBUSY)
+            throw TransportError(options.path + ": already in use by another program (exclusive)");
         fail(options, "cannot open", errno);
     }
     if (!::isatty(fd.get())) throw TransportError(options.path + ": not a terminal device");

@@ -20,7 +20,7 @@ namespace lamina {
 
 // Opening or configuring a port failed; the message names the path and why.
 class TransportError : public std::runtime_error {
-public:
+  public:
     explicit TransportError(const std::string& message) : std::runtime_error(message) {}
 };
 

@@ -12,7 +12,8 @@ constexpr BoardConfidence sure = BoardConfidence::sure;
 constexpr BoardConfidence probable = BoardConfidence::probable;
 
 constexpr std::array<KnownBoard, 42> table{{
-    {0x2341, 0x0042, "Arduino Mega 2560 R3 (RAMPS, Ultimaker 2, most 8-bit printers)", sure, false, true},
+    {0x2341, 0x0042, "Arduino Mega 2560 R3 (RAMPS, Ultimaker 2, most 8-bit printers)", sure, false,
+     true},
     {0x2341, 0x0010, "Arduino Mega 2560 (original)", sure, false, true},
     {0x2a03, 0x0042, "Arduino Mega 2560 R3 (dog hunter AG)", sure, false, true},
     {0x2341, 0x0043, "Arduino Uno R3 (GRBL machines)", sure, false, true},
@@ -28,7 +29,8 @@ constexpr std::array<KnownBoard, 42> table{{
     {0x0403, 0x6014, "FTDI FT232H bridge", sure, true, true},
     {0x0403, 0x6015, "FTDI FT-X bridge", sure, true, true},
     {0x10c4, 0xea60, "Silicon Labs CP210x bridge", sure, true, true},
-    {0x0483, 0x5740, "STM32 Virtual COM Port (Marlin on STM32: SKR Mini E3 etc.)", sure, true, true},
+    {0x0483, 0x5740, "STM32 Virtual COM Port (Marlin on STM32: SKR Mini E3 etc.)", sure, true,
+     true},
     {0x0483, 0xdf11, "STM32 in DFU mode (flashing)", sure, false, false},
     {0x1d50, 0x6029, "Marlin 2.0 serial (LPC176x boards such as SKR 1.3/1.4)", sure, false, true},
     {0x1d50, 0x602a, "Marlin 2.0 mass storage", sure, false, false},
@@ -46,7 +48,8 @@ constexpr std::array<KnownBoard, 42> table{{
     {0x2c99, 0x0010, "Prusa iX", sure, false, true},
     {0x2c99, 0x0011, "Prusa XL", sure, false, true},
     {0x28c7, 0x0001, "Ultimaker 3D printer serial interface", sure, false, true},
-    {0x16c0, 0x0483, "Teensyduino serial (Printrboard with Teensy-style firmware)", sure, false, true},
+    {0x16c0, 0x0483, "Teensyduino serial (Printrboard with Teensy-style firmware)", sure, false,
+     true},
     {0x03eb, 0x2044, "LUFA CDC (AT90USB-based boards)", sure, false, true},
     {0x1eaf, 0x0004, "Leaflabs Maple serial (old STM32F1 Marlin builds)", sure, false, true},
     {0x2e8a, 0x0003, "RP2040 BOOTSEL ROM (no serial port)", sure, false, false},
@@ -57,7 +60,9 @@ constexpr std::array<KnownBoard, 42> table{{
 }};
 }  // namespace
 
-std::span<const KnownBoard> known_boards() { return {table.data(), table.size()}; }
+std::span<const KnownBoard> known_boards() {
+    return {table.data(), table.size()};
+}
 
 const KnownBoard* find_known_board(std::uint16_t vid, std::uint16_t pid) {
     for (const KnownBoard& board : table)

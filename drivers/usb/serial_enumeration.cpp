@@ -9,7 +9,9 @@
 namespace lamina {
 
 namespace {
-std::string text_or_empty(const char* text) { return text ? text : ""; }
+std::string text_or_empty(const char* text) {
+    return text ? text : "";
+}
 
 SerialPortRecord describe(sp_port* port) {
     SerialPortRecord record;

@@ -16,9 +16,13 @@ std::unique_ptr<UsbContext> UsbContext::open(std::string& why_not) {
     return std::unique_ptr<UsbContext>(new UsbContext(context));
 }
 
-UsbContext::~UsbContext() { libusb_exit(context_); }
+UsbContext::~UsbContext() {
+    libusb_exit(context_);
+}
 
-bool UsbContext::supports_hotplug() const { return libusb_has_capability(LIBUSB_CAP_HAS_HOTPLUG) != 0; }
+bool UsbContext::supports_hotplug() const {
+    return libusb_has_capability(LIBUSB_CAP_HAS_HOTPLUG) != 0;
+}
 
 namespace {
 std::string read_string(libusb_device_handle* handle, std::uint8_t index) {
@@ -60,15 +64,17 @@ std::optional<std::vector<UsbDeviceRecord>> UsbContext::list_devices(std::string
     libusb_device** list = nullptr;
     const ssize_t count = libusb_get_device_list(context_, &list);
     if (count < 0) {
-        why_not = std::string("libusb_get_device_list failed: ") + libusb_error_name(static_cast<int>(count));
+        why_not = std::string("libusb_get_device_list failed: ") +
+                  libusb_error_name(static_cast<int>(count));
         return std::nullopt;
     }
     std::vector<UsbDeviceRecord> devices;
     for (ssize_t i = 0; i < count; ++i) devices.push_back(describe_usb_device(list[i]));
     libusb_free_device_list(list, 1);
-    std::sort(devices.begin(), devices.end(), [](const UsbDeviceRecord& a, const UsbDeviceRecord& b) {
-        return a.port_path < b.port_path;
-    });
+    std::sort(devices.begin(), devices.end(),
+              [](const UsbDeviceRecord& a, const UsbDeviceRecord& b) {
+                  return a.port_path < b.port_path;
+              });
     return devices;
 }
 

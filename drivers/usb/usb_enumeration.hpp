@@ -17,7 +17,7 @@ struct libusb_device;
 namespace lamina {
 
 class UsbContext {
-public:
+  public:
     // nullopt (with the reason in `why_not`) when libusb cannot start.
     static std::unique_ptr<UsbContext> open(std::string& why_not);
     ~UsbContext();
@@ -29,7 +29,7 @@ public:
     std::optional<std::vector<UsbDeviceRecord>> list_devices(std::string& why_not) const;
     bool supports_hotplug() const;
 
-private:
+  private:
     explicit UsbContext(libusb_context* context) : context_(context) {}
     libusb_context* context_;
 };

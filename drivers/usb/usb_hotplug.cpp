@@ -25,12 +25,13 @@ struct UsbHotplugWatcher::State : std::enable_shared_from_this<UsbHotplugWatcher
     // Filled inside libusb's callback, handled after libusb_handle_events returns.
     std::vector<std::pair<UsbHotplugEvent::Kind, libusb_device*>> queued;
 
-    static int LIBUSB_CALL on_hotplug(libusb_context*, libusb_device* device, libusb_hotplug_event event,
-                                      void* user_data) {
+    static int LIBUSB_CALL on_hotplug(libusb_context*, libusb_device* device,
+                                      libusb_hotplug_event event, void* user_data) {
         auto* self = static_cast<State*>(user_data);
         libusb_ref_device(device);
-        self->queued.emplace_back(event == LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED ? UsbHotplugEvent::Kind::arrived
-                                                                               : UsbHotplugEvent::Kind::left,
+        self->queued.emplace_back(event == LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED
+                                      ? UsbHotplugEvent::Kind::arrived
+                                      : UsbHotplugEvent::Kind::left,
                                   device);
         return 0;  // stay registered
     }
@@ -42,7 +43,8 @@ struct UsbHotplugWatcher::State : std::enable_shared_from_this<UsbHotplugWatcher
         auto events = std::move(queued);
         queued.clear();
         for (auto& [kind, device] : events) {
-            UsbHotplugEvent event{kind, describe_usb_device(device, kind == UsbHotplugEvent::Kind::arrived)};
+            UsbHotplugEvent event{
+                kind, describe_usb_device(device, kind == UsbHotplugEvent::Kind::arrived)};
             libusb_unref_device(device);
             if (handler && !stopped) handler(event);
         }
@@ -79,11 +81,13 @@ std::unique_ptr<UsbHotplugWatcher> UsbHotplugWatcher::start(asio::io_context& io
     auto state = std::make_shared<State>(io, std::move(usb), std::move(handler));
     const int error = libusb_hotplug_register_callback(
         state->context->get(),
-        static_cast<libusb_hotplug_event>(LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED | LIBUSB_HOTPLUG_EVENT_DEVICE_LEFT),
-        LIBUSB_HOTPLUG_NO_FLAGS, LIBUSB_HOTPLUG_MATCH_ANY, LIBUSB_HOTPLUG_MATCH_ANY, LIBUSB_HOTPLUG_MATCH_ANY,
-        &State::on_hotplug, state.get(), &state->callback_handle);
+        static_cast<libusb_hotplug_event>(LIBUSB_HOTPLUG_EVENT_DEVICE_ARRIVED |
+                                          LIBUSB_HOTPLUG_EVENT_DEVICE_LEFT),
+        LIBUSB_HOTPLUG_NO_FLAGS, LIBUSB_HOTPLUG_MATCH_ANY, LIBUSB_HOTPLUG_MATCH_ANY,
+        LIBUSB_HOTPLUG_MATCH_ANY, &State::on_hotplug, state.get(), &state->callback_handle);
     if (error != LIBUSB_SUCCESS) {
-        why_not = std::string("libusb_hotplug_register_callback failed: ") + libusb_error_name(error);
+        why_not =
+            std::string("libusb_hotplug_register_callback failed: ") + libusb_error_name(error);
         return nullptr;
     }
     state->registered = true;
@@ -91,6 +95,8 @@ std::unique_ptr<UsbHotplugWatcher> UsbHotplugWatcher::start(asio::io_context& io
     return std::unique_ptr<UsbHotplugWatcher>(new UsbHotplugWatcher(std::move(state)));
 }
 
-UsbHotplugWatcher::~UsbHotplugWatcher() { state_->stop(); }
+UsbHotplugWatcher::~UsbHotplugWatcher() {
+    state_->stop();
+}
 
 }  // namespace lamina

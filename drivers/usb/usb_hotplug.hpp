@@ -23,16 +23,17 @@ struct UsbHotplugEvent {
 };
 
 class UsbHotplugWatcher {
-public:
+  public:
     using Handler = std::function<void(const UsbHotplugEvent&)>;
-    static std::unique_ptr<UsbHotplugWatcher> start(asio::io_context& io, Handler handler, std::string& why_not);
+    static std::unique_ptr<UsbHotplugWatcher> start(asio::io_context& io, Handler handler,
+                                                    std::string& why_not);
     ~UsbHotplugWatcher();
     UsbHotplugWatcher(const UsbHotplugWatcher&) = delete;
     UsbHotplugWatcher& operator=(const UsbHotplugWatcher&) = delete;
 
     struct State;
 
-private:
+  private:
     explicit UsbHotplugWatcher(std::shared_ptr<State> state) : state_(std::move(state)) {}
     std::shared_ptr<State> state_;
 };

@@ -20,17 +20,17 @@ struct UsbDeviceRecord {
     std::string product;
     int bus = -1;
     int address = -1;
-    std::string port_path;     // "1-2.3": bus 1, hub port 2, port 3 — stable for one socket
+    std::string port_path;  // "1-2.3": bus 1, hub port 2, port 3 — stable for one socket
 };
 
 struct SerialPortRecord {
-    std::string path;          // "/dev/ttyACM0"
-    std::string description;   // libserialport's description
+    std::string path;         // "/dev/ttyACM0"
+    std::string description;  // libserialport's description
     bool is_usb = false;
-    std::uint16_t vid = 0;     // when is_usb
+    std::uint16_t vid = 0;  // when is_usb
     std::uint16_t pid = 0;
     std::string serial;
-    int bus = -1;              // when libserialport knows it
+    int bus = -1;  // when libserialport knows it
     int address = -1;
 };
 
@@ -38,7 +38,7 @@ struct DiscoveredPort {
     SerialPortRecord port;
     std::optional<UsbDeviceRecord> usb;  // the USB device behind the port, if matched
     const KnownBoard* board = nullptr;   // from the port's (or device's) VID:PID
-    std::string matched_by;              // "bus address", "VID:PID and serial", "VID:PID (only one)", ""
+    std::string matched_by;  // "bus address", "VID:PID and serial", "VID:PID (only one)", ""
 };
 
 }  // namespace lamina

@@ -14,9 +14,13 @@ int hits(const std::string& bytes) {
     return count;
 }
 
-TEST(EmergencyParser, FiresOnRawM112) { EXPECT_EQ(hits("M112\n"), 1); }
+TEST(EmergencyParser, FiresOnRawM112) {
+    EXPECT_EQ(hits("M112\n"), 1);
+}
 
-TEST(EmergencyParser, FiresOnNumberedM112WithChecksum) { EXPECT_EQ(hits("N12 M112*45\n"), 1); }
+TEST(EmergencyParser, FiresOnNumberedM112WithChecksum) {
+    EXPECT_EQ(hits("N12 M112*45\n"), 1);
+}
 
 TEST(EmergencyParser, FiresOnlyAtTheEndOfTheLine) {
     EmergencyParser parser;

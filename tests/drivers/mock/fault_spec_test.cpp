@@ -9,7 +9,8 @@ namespace {
 
 TEST(FaultSpec, ParsesTheIssueExample) {
     FaultSpec spec = parse_fault_spec(
-        "seed=7,rx_flip=0.02,tx_flip=0.02,ok_drop=0.005,resend_repeat=3,no_ok_after_resend,busy=0.01,"
+        "seed=7,rx_flip=0.02,tx_flip=0.02,ok_drop=0.005,resend_repeat=3,no_ok_after_resend,busy=0."
+        "01,"
         "reset_at=5000,vanish_at=8000,fatal_at=9000");
     EXPECT_EQ(spec.seed, 7u);
     EXPECT_DOUBLE_EQ(spec.rx_flip, 0.02);
@@ -26,7 +27,9 @@ TEST(FaultSpec, ParsesTheIssueExample) {
 
 TEST(FaultSpec, ParsesTheRemainingKeys) {
     FaultSpec spec = parse_fault_spec(
-        " silence_at=12 , ok_dup=0.1,ok_garble=0.2,rx_drop=0.3,rx_insert=0.4,advanced_ok,resend=0.5,no_timeouts=1000");
+        " silence_at=12 , "
+        "ok_dup=0.1,ok_garble=0.2,rx_drop=0.3,rx_insert=0.4,advanced_ok,resend=0.5,no_timeouts="
+        "1000");
     EXPECT_DOUBLE_EQ(spec.no_timeouts_ms, 1000);
     EXPECT_EQ(spec.silence_at, 12);
     EXPECT_DOUBLE_EQ(spec.ok_dup, 0.1);
@@ -53,7 +56,9 @@ void expect_error(const std::string& spec, const std::string& fragment) {
     }
 }
 
-TEST(FaultSpec, UnknownKeyIsAnErrorNamingIt) { expect_error("seed=1,rx_flop=0.1", "unknown key 'rx_flop'"); }
+TEST(FaultSpec, UnknownKeyIsAnErrorNamingIt) {
+    expect_error("seed=1,rx_flop=0.1", "unknown key 'rx_flop'");
+}
 
 TEST(FaultSpec, BadValuesAreErrorsNamingTheKey) {
     expect_error("rx_flip=2", "rx_flip=2: a probability must be between 0 and 1");
@@ -66,9 +71,10 @@ TEST(FaultSpec, BadValuesAreErrorsNamingTheKey) {
 
 TEST(FaultSpec, HelpDocumentsEveryKey) {
     const std::string help = fault_spec_help();
-    for (const char* key : {"seed=", "rx_flip=", "rx_drop=", "rx_insert=", "tx_flip=", "ok_drop=", "ok_dup=",
-                            "ok_garble=", "busy=", "resend=", "resend_repeat=", "no_ok_after_resend",
-                            "advanced_ok", "no_timeouts=", "reset_at=", "vanish_at=", "fatal_at=", "silence_at="})
+    for (const char* key :
+         {"seed=", "rx_flip=", "rx_drop=", "rx_insert=", "tx_flip=", "ok_drop=", "ok_dup=",
+          "ok_garble=", "busy=", "resend=", "resend_repeat=", "no_ok_after_resend", "advanced_ok",
+          "no_timeouts=", "reset_at=", "vanish_at=", "fatal_at=", "silence_at="})
         EXPECT_NE(help.find(key), std::string::npos) << key;
 }
 

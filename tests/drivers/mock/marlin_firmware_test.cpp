@@ -52,7 +52,8 @@ TEST(MarlinFirmware, ChecksumMismatchAsksForTheLineAgain) {
     h.line(1, "G90");
     h.take_replies();
     h.feed("N2 G91*0\n");
-    EXPECT_EQ(h.take_replies(), (Lines{"Error:checksum mismatch, Last Line: 1", "Resend: 2", "ok"}));
+    EXPECT_EQ(h.take_replies(),
+              (Lines{"Error:checksum mismatch, Last Line: 1", "Resend: 2", "ok"}));
     h.line(2, "G91");
     EXPECT_EQ(h.take_replies(), (Lines{"ok"}));
 }
@@ -63,15 +64,16 @@ TEST(MarlinFirmware, WrongLineNumberAsksForLastPlusOne) {
     h.line(1, "G90");
     h.take_replies();
     h.line(3, "G91");
-    EXPECT_EQ(h.take_replies(),
-              (Lines{"Error:Line Number is not Last Line Number+1, Last Line: 1", "Resend: 2", "ok"}));
+    EXPECT_EQ(h.take_replies(), (Lines{"Error:Line Number is not Last Line Number+1, Last Line: 1",
+                                       "Resend: 2", "ok"}));
 }
 
 TEST(MarlinFirmware, NumberedLineWithoutChecksumIsRefused) {
     FirmwareHarness h;
     h.boot();
     h.feed("N1 G90\n");
-    EXPECT_EQ(h.take_replies(), (Lines{"Error:No Checksum with line number, Last Line: 0", "Resend: 1", "ok"}));
+    EXPECT_EQ(h.take_replies(),
+              (Lines{"Error:No Checksum with line number, Last Line: 0", "Resend: 1", "ok"}));
     EXPECT_TRUE(h.executed().empty());
 }
 
@@ -99,10 +101,11 @@ TEST(MarlinFirmware, AnErrorDrainsTheReceiveBufferSoEveryLineInFlightAsksAgain) 
     config.planner_moves = 1;
     FirmwareHarness h(config);
     h.boot();
-    h.feed(frame_line(1, "G1 X100 F600") + frame_line(2, "G1 X0") + "N3 G1 X5*0\n" + frame_line(4, "G1 X1") +
-           frame_line(5, "G1 X2"));
-    EXPECT_EQ(h.take_replies(), (Lines{"ok"}));  // line 1 is in the planner; line 2 waits for a slot
-    h.run_until(10.0);                           // move 1 done (10 s): line 2 enters the planner
+    h.feed(frame_line(1, "G1 X100 F600") + frame_line(2, "G1 X0") + "N3 G1 X5*0\n" +
+           frame_line(4, "G1 X1") + frame_line(5, "G1 X2"));
+    EXPECT_EQ(h.take_replies(),
+              (Lines{"ok"}));  // line 1 is in the planner; line 2 waits for a slot
+    h.run_until(10.0);         // move 1 done (10 s): line 2 enters the planner
     Lines replies;
     for (const std::string& r : h.take_replies())
         if (r != "echo:busy: processing") replies.push_back(r);  // keepalive while line 2 waited
@@ -142,7 +145,8 @@ TEST(MarlinFirmware, CommandRingHoldsBufsizeLinesIncludingTheExecutingOne) {
     // rest waits in the receive buffer, since Marlin reads no lines while a
     // command runs.
     EXPECT_EQ(h.executed().size(), 2u);
-    h.run_until(1.0 + 1e-9);  // move 1 (1 mm at 1 mm/s) ends; line 2 enters the planner; line 3 waits
+    h.run_until(1.0 +
+                1e-9);  // move 1 (1 mm at 1 mm/s) ends; line 2 enters the planner; line 3 waits
     EXPECT_EQ(h.executed().size(), 3u);
     h.run_until(100);
     EXPECT_EQ(h.executed().size(), 8u);
@@ -250,7 +254,8 @@ TEST(MarlinFirmware, M155AutoreportsAtItsInterval) {
     h.line(1, "M155 S2");
     h.take_replies();
     h.run_until(6.0);
-    EXPECT_EQ(h.take_replies(), (Lines{" T:21.00 /0.00 B:20.50 /0.00 @:0 B@:0", " T:21.00 /0.00 B:20.50 /0.00 @:0 B@:0",
+    EXPECT_EQ(h.take_replies(), (Lines{" T:21.00 /0.00 B:20.50 /0.00 @:0 B@:0",
+                                       " T:21.00 /0.00 B:20.50 /0.00 @:0 B@:0",
                                        " T:21.00 /0.00 B:20.50 /0.00 @:0 B@:0"}));
 }
 
@@ -283,7 +288,9 @@ TEST(MarlinFirmware, M115ReportsFirmwareAndCapabilities) {
     ASSERT_GE(replies.size(), 3u);
     EXPECT_EQ(replies.front().rfind("FIRMWARE_NAME:Marlin 2.1.2.1", 0), 0u);
     EXPECT_NE(replies.front().find("PROTOCOL_VERSION:1.0"), std::string::npos);
-    auto has = [&](const std::string& line) { return std::find(replies.begin(), replies.end(), line) != replies.end(); };
+    auto has = [&](const std::string& line) {
+        return std::find(replies.begin(), replies.end(), line) != replies.end();
+    };
     EXPECT_TRUE(has("Cap:AUTOREPORT_TEMP:1"));
     EXPECT_TRUE(has("Cap:EMERGENCY_PARSER:1"));
     EXPECT_TRUE(has("Cap:ADVANCED_OK:1"));
@@ -307,8 +314,8 @@ TEST(MarlinFirmware, RepeatedResendsAndNoOkAfterResend) {
     FirmwareHarness h(with_faults("resend_repeat=3,no_ok_after_resend"));
     h.boot();
     h.feed("N1 G90*0\n");
-    EXPECT_EQ(h.take_replies(),
-              (Lines{"Error:checksum mismatch, Last Line: 0", "Resend: 1", "Resend: 1", "Resend: 1"}));
+    EXPECT_EQ(h.take_replies(), (Lines{"Error:checksum mismatch, Last Line: 0", "Resend: 1",
+                                       "Resend: 1", "Resend: 1"}));
     auto faults = h.faults();
     ASSERT_EQ(faults.size(), 2u);
     EXPECT_EQ(faults[0].fault, "resend_repeat");
@@ -327,7 +334,8 @@ TEST(MarlinFirmware, ResetAtLineRebootsAndForgetsTheLineNumber) {
     ASSERT_FALSE(replies.empty());
     EXPECT_EQ(replies[0], "start");
     h.line(4, "G90");
-    EXPECT_EQ(h.take_replies().front(), "Error:Line Number is not Last Line Number+1, Last Line: 0");
+    EXPECT_EQ(h.take_replies().front(),
+              "Error:Line Number is not Last Line Number+1, Last Line: 0");
     EXPECT_EQ(h.executed().size(), 2u);
     EXPECT_EQ(h.faults().at(0).fault, "reset");
     EXPECT_EQ(h.faults().at(0).at, 3);
@@ -441,7 +449,8 @@ TEST(MarlinFirmware, TheSameSeedGivesTheSameFaults) {
     // Whatever the faults, every line ran exactly once, in order.
     auto executed = a.executed();
     ASSERT_EQ(executed.size(), 300u);
-    for (std::size_t i = 0; i < executed.size(); ++i) EXPECT_EQ(executed[i].n, static_cast<long long>(i + 1));
+    for (std::size_t i = 0; i < executed.size(); ++i)
+        EXPECT_EQ(executed[i].n, static_cast<long long>(i + 1));
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ TEST(XorChecksum, MatchesTheProtocolVectors) {
 }
 
 TEST(MarlinLineChecks, AcceptsTheNextNumberedLineAndStripsNumberAndChecksum) {
-    LineCheck check = check_marlin_line(without_newline(test::frame_line(42, "G1 X10 Y5 E0.4")), 41);
+    LineCheck check =
+        check_marlin_line(without_newline(test::frame_line(42, "G1 X10 Y5 E0.4")), 41);
     EXPECT_EQ(check.verdict, Verdict::accepted);
     EXPECT_EQ(check.n, 42);
     EXPECT_EQ(check.new_last_n, 42);
@@ -69,8 +70,10 @@ TEST(MarlinLineChecks, M110TakesItsNumberFromItsOwnNWord) {
 
 TEST(MarlinLineChecks, ErrorTextsAreMarlins) {
     EXPECT_STREQ(marlin_error_text(Verdict::checksum_mismatch), "checksum mismatch, Last Line: ");
-    EXPECT_STREQ(marlin_error_text(Verdict::wrong_line_number), "Line Number is not Last Line Number+1, Last Line: ");
-    EXPECT_STREQ(marlin_error_text(Verdict::no_checksum), "No Checksum with line number, Last Line: ");
+    EXPECT_STREQ(marlin_error_text(Verdict::wrong_line_number),
+                 "Line Number is not Last Line Number+1, Last Line: ");
+    EXPECT_STREQ(marlin_error_text(Verdict::no_checksum),
+                 "No Checksum with line number, Last Line: ");
 }
 
 TEST(MarlinLineReader, SplitsOnCrOrLfAndSkipsEmptyLines) {

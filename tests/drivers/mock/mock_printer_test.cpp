@@ -88,7 +88,8 @@ TEST(MockPrinter, BytesArriveAtTheEmulatedBaudRate) {
         ASSERT_TRUE(line);
         oks += *line == "ok";
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_GE(seconds, 280 * 10.0 / 9600 - 0.01);
     EXPECT_LT(seconds, 1.5);
 }
@@ -102,7 +103,8 @@ TEST(MockPrinter, M112OvertakesFullBuffers) {
     PtyClient host(mock.pty_path());
     ASSERT_TRUE(host.wait_for_start());
     std::string lines;
-    for (int n = 1; n <= 20; ++n) lines += test::frame_line(n, "G1 X" + std::to_string(n * 100) + " F60");
+    for (int n = 1; n <= 20; ++n)
+        lines += test::frame_line(n, "G1 X" + std::to_string(n * 100) + " F60");
     host.send_raw(lines);
     std::this_thread::sleep_for(100ms);
     const auto start = std::chrono::steady_clock::now();
@@ -134,7 +136,8 @@ std::vector<MockLogEntry> stream_ping_pong(const std::string& faults, int count)
     if (!host.wait_for_start()) return {};
     long long n = 1;
     while (n <= count) {
-        host.send_line(n, "G1 X" + std::to_string(n % 100) + " Y" + std::to_string(n % 7) + " F60000");
+        host.send_line(n,
+                       "G1 X" + std::to_string(n % 100) + " Y" + std::to_string(n % 7) + " F60000");
         long long next = n + 1;
         while (true) {
             auto line = host.read_line(2000ms);
@@ -144,11 +147,13 @@ std::vector<MockLogEntry> stream_ping_pong(const std::string& faults, int count)
         }
         n = next;
     }
-    mock.wait_until([&](const auto& log) {
-        for (auto it = log.rbegin(); it != log.rend(); ++it)
-            if (!it->is_fault()) return it->n == count;
-        return false;
-    }, 2000ms);
+    mock.wait_until(
+        [&](const auto& log) {
+            for (auto it = log.rbegin(); it != log.rend(); ++it)
+                if (!it->is_fault()) return it->n == count;
+            return false;
+        },
+        2000ms);
     return mock.log();
 }
 
@@ -157,12 +162,15 @@ TEST(MockPrinter, ReceiveFaultsAreRecoveredByResendsAndTheLogIsTheOracle) {
     std::vector<long long> executed;
     int faults = 0;
     for (const auto& e : log) {
-        if (e.is_fault()) ++faults;
-        else executed.push_back(e.n.value_or(-1));
+        if (e.is_fault())
+            ++faults;
+        else
+            executed.push_back(e.n.value_or(-1));
     }
     EXPECT_GT(faults, 10);
     ASSERT_EQ(executed.size(), 300u);
-    for (std::size_t i = 0; i < executed.size(); ++i) EXPECT_EQ(executed[i], static_cast<long long>(i + 1));
+    for (std::size_t i = 0; i < executed.size(); ++i)
+        EXPECT_EQ(executed[i], static_cast<long long>(i + 1));
 }
 
 TEST(MockPrinter, TheSameSeedGivesTheSameFaultSchedule) {
@@ -211,11 +219,13 @@ TEST(MockPrinter, SentByteFlipsKeepLinesWhole) {
     ASSERT_TRUE(ok);
     EXPECT_EQ(ok->size(), 2u);
     EXPECT_NE(*ok, "ok");
-    ASSERT_TRUE(mock.wait_until([](const auto& log) {
-        for (const auto& e : log)
-            if (e.fault == "tx_flip" && e.at == 1) return true;
-        return false;
-    }, 1000ms));
+    ASSERT_TRUE(mock.wait_until(
+        [](const auto& log) {
+            for (const auto& e : log)
+                if (e.fault == "tx_flip" && e.at == 1) return true;
+            return false;
+        },
+        1000ms));
 }
 
 TEST(MockPrinter, BadFaultSpecIsRefusedNamingTheKey) {
@@ -231,11 +241,13 @@ TEST(MockPrinter, BadFaultSpecIsRefusedNamingTheKey) {
 TEST(MockLog, CommandLinesAreJsonWithNumberTextAndTime) {
     EXPECT_EQ(to_json_line(MockLogEntry{17, "G1 X10 Y5 E0.4", 1.234, "", -1}),
               R"({"n": 17, "cmd": "G1 X10 Y5 E0.4", "t": 1.234})");
-    EXPECT_EQ(to_json_line(MockLogEntry{std::nullopt, "M105", 2.0, "", -1}), R"({"n": null, "cmd": "M105", "t": 2.0})");
+    EXPECT_EQ(to_json_line(MockLogEntry{std::nullopt, "M105", 2.0, "", -1}),
+              R"({"n": null, "cmd": "M105", "t": 2.0})");
 }
 
 TEST(MockLog, FaultLinesNameTheFaultAndLine) {
-    EXPECT_EQ(to_json_line(MockLogEntry{std::nullopt, "", 0, "rx_flip", 17}), R"({"fault": "rx_flip", "at": 17})");
+    EXPECT_EQ(to_json_line(MockLogEntry{std::nullopt, "", 0, "rx_flip", 17}),
+              R"({"fault": "rx_flip", "at": 17})");
 }
 
 TEST(MockLog, QuotesAndCommasInsideCommandsStayIntact) {

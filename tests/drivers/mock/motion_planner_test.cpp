@@ -60,7 +60,7 @@ TEST(MotionPlanner, CountsUnderrunsWhenItRunsDryBetweenMoves) {
     planner.add_move(parse_words("G1 X10 F600"), 0);  // ends at 1 s
     planner.add_move(parse_words("G1 X20"), 0.5);     // queued in time
     EXPECT_EQ(planner.underruns(), 0);
-    planner.add_move(parse_words("G1 X30"), 3.0);     // the planner was empty from 2 s
+    planner.add_move(parse_words("G1 X30"), 3.0);  // the planner was empty from 2 s
     EXPECT_EQ(planner.underruns(), 1);
 }
 

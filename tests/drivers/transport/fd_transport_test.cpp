@@ -46,7 +46,8 @@ std::string drain(int fd, std::size_t expected) {
 struct Fixture : ::testing::Test {
     asio::io_context io;
     PtyPair pair = open_pty_pair();
-    std::unique_ptr<Transport> port = open_serial_port(io, {pair.slave_path, 250000, DtrPolicy::keep});
+    std::unique_ptr<Transport> port =
+        open_serial_port(io, {pair.slave_path, 250000, DtrPolicy::keep});
     std::string received;
     std::optional<std::string> closed_reason;
 

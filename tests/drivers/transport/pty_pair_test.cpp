@@ -4,9 +4,9 @@
 #include <fcntl.h>
 #include <poll.h>
 
-#include <cerrno>
 #include <termios.h>
 #include <unistd.h>
+#include <cerrno>
 
 #include <gtest/gtest.h>
 
@@ -28,9 +28,11 @@ TEST(PtyPair, CarriesBytesBothWaysUntranslated) {
     ASSERT_EQ(pair.slave_path.rfind("/dev/pts/", 0), 0u);
     // CR, LF, ^C and ^D would be translated or eaten by a cooked terminal.
     const std::string bytes = "ok\r\n\x03\x04\x7f";
-    ASSERT_EQ(::write(pair.master.get(), bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    ASSERT_EQ(::write(pair.master.get(), bytes.data(), bytes.size()),
+              static_cast<ssize_t>(bytes.size()));
     EXPECT_EQ(read_some(pair.slave.get()), bytes);
-    ASSERT_EQ(::write(pair.slave.get(), bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    ASSERT_EQ(::write(pair.slave.get(), bytes.data(), bytes.size()),
+              static_cast<ssize_t>(bytes.size()));
     EXPECT_EQ(read_some(pair.master.get()), bytes);
 }
 

@@ -44,7 +44,8 @@ TEST(SerialPort, DtrPoliciesAreIgnoredWithANoteOnAPty) {
     asio::io_context io;
     PtyPair pair = open_pty_pair();
     std::vector<std::string> notes;
-    DriverLogSink previous = set_driver_log_sink([&](const std::string& line) { notes.push_back(line); });
+    DriverLogSink previous =
+        set_driver_log_sink([&](const std::string& line) { notes.push_back(line); });
     EXPECT_NO_THROW(open_serial_port(io, {pair.slave_path, 115200, DtrPolicy::assert_high}));
     set_driver_log_sink(previous);
     ASSERT_EQ(notes.size(), 1u);
@@ -59,14 +60,16 @@ TEST(SerialPort, MissingDeviceIsAnErrorNamingThePath) {
 
 TEST(SerialPort, ANonTerminalIsRefused) {
     asio::io_context io;
-    EXPECT_EQ(error_of(io, {"/dev/null", 115200, DtrPolicy::keep}), "/dev/null: not a terminal device");
+    EXPECT_EQ(error_of(io, {"/dev/null", 115200, DtrPolicy::keep}),
+              "/dev/null: not a terminal device");
 }
 
 TEST(SerialPort, ZeroBaudIsRefused) {
     asio::io_context io;
     PtyPair pair = open_pty_pair();
-    EXPECT_NE(error_of(io, {pair.slave_path, 0, DtrPolicy::keep}).find("baud rate must be positive"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(io, {pair.slave_path, 0, DtrPolicy::keep}).find("baud rate must be positive"),
+        std::string::npos);
 }
 
 TEST(DtrPolicy, ParsesItsThreeNames) {

@@ -25,8 +25,10 @@ TEST(KnownBoards, FindsPrinterBoardsByVidPid) {
 
 TEST(KnownBoards, FlagsTheGenericBridgesOfUsbIds) {
     for (auto [vid, pid] : {std::pair{0x1a86, 0x7523}, {0x0403, 0x6001}, {0x0483, 0x5740}}) {
-        const KnownBoard* board = find_known_board(static_cast<std::uint16_t>(vid), static_cast<std::uint16_t>(pid));
-        ASSERT_NE(board, nullptr) << format_usb_id(static_cast<std::uint16_t>(vid), static_cast<std::uint16_t>(pid));
+        const KnownBoard* board =
+            find_known_board(static_cast<std::uint16_t>(vid), static_cast<std::uint16_t>(pid));
+        ASSERT_NE(board, nullptr) << format_usb_id(static_cast<std::uint16_t>(vid),
+                                                   static_cast<std::uint16_t>(pid));
         EXPECT_TRUE(board->generic_bridge);
     }
 }
@@ -56,18 +58,22 @@ TEST(KnownBoards, ContainsEveryIdListedInUsbIdsMd) {
         listed.insert(vid + ":" + std::string((*it)[2]));
         std::string more = (*it)[3];
         std::regex pid(R"([0-9a-f]{4})");
-        for (std::sregex_iterator p(more.begin(), more.end(), pid), e; p != e; ++p) listed.insert(vid + ":" + p->str());
+        for (std::sregex_iterator p(more.begin(), more.end(), pid), e; p != e; ++p)
+            listed.insert(vid + ":" + p->str());
     }
     ASSERT_GT(listed.size(), 35u);
     for (const std::string& id : listed) {
         const auto vid = static_cast<std::uint16_t>(std::stoul(id.substr(0, 4), nullptr, 16));
         const auto pid = static_cast<std::uint16_t>(std::stoul(id.substr(5, 4), nullptr, 16));
-        EXPECT_NE(find_known_board(vid, pid), nullptr) << id << " is in USB_IDS.md but not in the table";
+        EXPECT_NE(find_known_board(vid, pid), nullptr)
+            << id << " is in USB_IDS.md but not in the table";
     }
     EXPECT_EQ(known_boards().size(), listed.size()) << "the table has IDs USB_IDS.md does not list";
 }
 
-TEST(KnownBoards, FormatsIdsAsLowercaseHex) { EXPECT_EQ(format_usb_id(0x2C99, 0x000D), "2c99:000d"); }
+TEST(KnownBoards, FormatsIdsAsLowercaseHex) {
+    EXPECT_EQ(format_usb_id(0x2C99, 0x000D), "2c99:000d");
+}
 
 }  // namespace
 }  // namespace lamina

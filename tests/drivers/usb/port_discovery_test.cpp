@@ -11,7 +11,8 @@ namespace {
 
 TEST(PortDiscovery, RunsCleanlyWithOrWithoutAUsbBus) {
     std::vector<std::string> notes;
-    DriverLogSink previous = set_driver_log_sink([&](const std::string& line) { notes.push_back(line); });
+    DriverLogSink previous =
+        set_driver_log_sink([&](const std::string& line) { notes.push_back(line); });
     DiscoveryReport report;
     EXPECT_NO_THROW(report = discover_ports());
     set_driver_log_sink(previous);

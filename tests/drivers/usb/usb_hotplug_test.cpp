@@ -12,7 +12,8 @@ namespace {
 TEST(UsbHotplug, StartsOrSaysWhyNot) {
     asio::io_context io;
     std::string why_not;
-    auto watcher = UsbHotplugWatcher::start(io, [](const UsbHotplugEvent&) {}, why_not);
+    auto watcher = UsbHotplugWatcher::start(
+        io, [](const UsbHotplugEvent&) {}, why_not);
     if (!watcher) {
         EXPECT_FALSE(why_not.empty());
     } else {

@@ -19,9 +19,10 @@ struct FirmwareHarness {
     MarlinFirmware firmware;
 
     explicit FirmwareHarness(FirmwareConfig config = {})
-        : firmware(config, FirmwareEvents{[this](const std::string& line) { replies.push_back(line); },
-                                          [this](const MockLogEntry& entry) { log.push_back(entry); },
-                                          [this] { vanished = true; }}) {}
+        : firmware(config,
+                   FirmwareEvents{[this](const std::string& line) { replies.push_back(line); },
+                                  [this](const MockLogEntry& entry) { log.push_back(entry); },
+                                  [this] { vanished = true; }}) {}
 
     // Powers on and forgets the banner.
     void boot() {

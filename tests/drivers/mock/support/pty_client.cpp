@@ -27,7 +27,8 @@ std::string frame_line(long long n, const std::string& text) {
 
 PtyClient::PtyClient(const std::string& path) {
     fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
-    if (fd_ < 0) throw std::runtime_error("PtyClient: cannot open " + path + ": " + std::strerror(errno));
+    if (fd_ < 0)
+        throw std::runtime_error("PtyClient: cannot open " + path + ": " + std::strerror(errno));
     termios settings{};
     ::tcgetattr(fd_, &settings);
     ::cfmakeraw(&settings);
@@ -35,7 +36,9 @@ PtyClient::PtyClient(const std::string& path) {
     ::tcflush(fd_, TCIFLUSH);
 }
 
-PtyClient::~PtyClient() { close(); }
+PtyClient::~PtyClient() {
+    close();
+}
 
 void PtyClient::close() {
     if (fd_ >= 0) ::close(fd_);
@@ -68,7 +71,8 @@ std::optional<std::string> PtyClient::read_line(std::chrono::milliseconds timeou
             return line;
         }
         if (closed_ || fd_ < 0) return std::nullopt;
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) return std::nullopt;
         pollfd p{fd_, POLLIN, 0};
         if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) continue;
@@ -82,11 +86,13 @@ std::optional<std::string> PtyClient::read_line(std::chrono::milliseconds timeou
     }
 }
 
-std::vector<std::string> PtyClient::read_until(const std::string& prefix, std::chrono::milliseconds timeout) {
+std::vector<std::string> PtyClient::read_until(const std::string& prefix,
+                                               std::chrono::milliseconds timeout) {
     std::vector<std::string> lines;
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (true) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) return lines;
         auto line = read_line(left);
         if (!line) return lines;
