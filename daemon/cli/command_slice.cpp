@@ -3,7 +3,10 @@
 // model, builds its patch index, slices the layer sequence z = zmin + (i + ½)·h
 // (or exactly the --at heights), limited to [Z0, Z1], and hands every layer to
 // the outputs: the `lamina-layers` file (--contours), one SVG picture per layer
-// (--svg, with the named cells when --svg-cells). Prints each warning and one
+// (--svg, with the named cells when --svg-cells) and the whole job's G-code
+// (-o FILE.gcode, through core/gcode/print_job.hpp with the printer and
+// material profiles and --set KEY=VALUE overrides; the profile's layer height
+// unless --layer-height is given). Prints each warning and one
 // summary line (layers, regions, touches, warnings, time) on stderr.
 // Exit status 0, or 2 with one line for bad usage or input (main.cpp).
 // Main thread.
@@ -12,9 +15,12 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/gcode/print_job.hpp"
+#include "core/gcode/profile.hpp"
 #include "core/slice/layer_json.hpp"
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/layer_svg.hpp"
@@ -23,13 +29,15 @@
 #include "daemon/common/arguments.hpp"
 #include "daemon/common/file_io.hpp"
 #include "daemon/common/model_loader.hpp"
+#include "daemon/common/profile_loader.hpp"
 
 namespace lamina::cli {
 namespace {
 
 constexpr const char* usage =
     "slice MODEL [--layer-height H] [--tolerance T] [--at Z]... [--from Z0] [--to Z1] "
-    "[--contours FILE] [--svg DIR] [--svg-cells]";
+    "[--contours FILE] [--svg DIR] [--svg-cells] [-o FILE.gcode] [--profile NAME|FILE] "
+    "[--material NAME|FILE] [--set KEY=VALUE]...";
 
 // The user's range for τ (ALGORITHM.md "Terms").
 constexpr double kMinTolerance = 0.005, kMaxTolerance = 0.2;
@@ -42,6 +50,9 @@ struct SliceRequest {
     std::optional<std::string> contours_path;
     std::optional<std::string> svg_dir;
     bool svg_cells = false;
+    std::optional<std::string> gcode_path;        // -o
+    std::string printer_profile, material_profile;  // empty: the defaults
+    std::map<std::string, std::string> overrides;   // --set, plus --layer-height
 };
 
 std::string number(double v) {
@@ -54,6 +65,7 @@ SliceRequest parse_request(const std::vector<std::string>& args) {
     Arguments a;
     a.value("--layer-height").value("--tolerance").repeated("--at").value("--from").value("--to");
     a.value("--contours").value("--svg").flag("--svg-cells");
+    a.value("-o").value("--profile").value("--material").repeated("--set");
     a.parse(args);
     if (a.positional().size() != 1)
         throw UsageError("expected one MODEL file, got " + std::to_string(a.positional().size()));
@@ -75,6 +87,16 @@ SliceRequest parse_request(const std::vector<std::string>& args) {
     r.svg_dir = a.get("--svg");
     r.svg_cells = a.has("--svg-cells");
     if (r.svg_cells && !r.svg_dir) throw UsageError("--svg-cells needs --svg DIR");
+    r.gcode_path = a.get("-o");
+    r.printer_profile = a.get_or("--profile", "");
+    r.material_profile = a.get_or("--material", "");
+    r.overrides = parse_overrides(a.all("--set"));
+    if (!r.gcode_path && (a.has("--profile") || a.has("--material") || a.has("--set")))
+        throw UsageError("--profile, --material and --set need -o FILE.gcode");
+    if (r.gcode_path && (!r.at.empty() || r.from || r.to))
+        throw UsageError("-o writes a whole print: it cannot be combined with --at, --from or --to");
+    if (r.gcode_path && a.has("--layer-height"))
+        r.overrides["layer_height_mm"] = a.get_or("--layer-height", "");
     return r;
 }
 
@@ -134,7 +156,12 @@ int run(const std::vector<std::string>& args) {
         return 0;
     }
     const auto start = std::chrono::steady_clock::now();
-    const SliceRequest request = parse_request(args);
+    SliceRequest request = parse_request(args);
+    std::optional<PrintSettings> print_settings;
+    if (request.gcode_path) {  // the profile decides the layer height
+        print_settings = load_print_settings(request.printer_profile, request.material_profile, request.overrides);
+        request.settings.layer_height_mm = print_settings->layer_height_mm;
+    }
     std::vector<std::string> import_warnings;
     const Model model = load_model_file(request.model_path, &import_warnings, {request.settings.tolerance_mm});
     for (const std::string& w : import_warnings) std::cerr << "lamina slice: warning: " << w << "\n";
@@ -155,14 +182,27 @@ int run(const std::vector<std::string>& args) {
             write_file_atomically(path, layer_to_svg(layer, svg, cells));
         });
     }
-    // ---- G-code (`-o FILE.gcode`, `--profile NAME|FILE`) ---------------------
-    // Reserved for the G-code engineer: declare the two options in
-    // parse_request, build a PrintJob(settings, index.bounds()) from
-    // core/gcode/print_job.hpp here, add an output that feeds it
-    // push_layer(layer) and writes the lines it returns, and write finish()'s
-    // lines after slice_layers() returns.
-    // -------------------------------------------------------------------------
+    // G-code: the layers stream through the same PrintJob the daemon uses.
+    std::optional<PrintJob> job;
+    std::string gcode;
+    std::size_t gcode_lines = 0;
+    auto add_gcode = [&](const std::vector<std::string>& lines) {
+        for (const std::string& line : lines) gcode += line + "\n";
+        gcode_lines += lines.size();
+    };
+    if (request.gcode_path) {
+        job.emplace(*print_settings, index.bounds());  // refuses a model that does not fit
+        add_gcode(job->start_gcode());
+        outputs.push_back([&](std::size_t, const Layer& layer, const SliceDiagnostics*) { add_gcode(job->push_layer(layer)); });
+    }
     const Totals totals = slice_layers(index, heights, request.settings, request.svg_cells, outputs);
+    if (job) {
+        add_gcode(job->finish());
+        write_file_atomically(*request.gcode_path, gcode);
+        std::cerr << "lamina slice: wrote " << *request.gcode_path << ": " << gcode_lines << " lines, "
+                  << gcode.size() << " bytes (printer " << print_settings->printer_name << ", material "
+                  << print_settings->material_name << ")\n";
+    }
     if (request.contours_path)
         write_file_atomically(*request.contours_path, write_layers_json(kept_layers, request.settings.tolerance_mm));
 
