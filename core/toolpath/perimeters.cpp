@@ -6,7 +6,8 @@
 // it, and two stretches of the same loop are never closer than w, so the line
 // never overlaps itself or the previous wall. Where a wall does not fit (a
 // band narrower than two line widths), the band is left to the infill, which
-// fills it with short lines as long as it is at least half a line wide.
+// fills it with short lines as long as it is at least a quarter line wide
+// (a gap fill: such a line overlaps the walls beside it a little).
 #include "core/toolpath/perimeters.hpp"
 
 namespace lamina::toolpath {
@@ -32,12 +33,12 @@ WallSet generate_walls(const Regions& island, int wall_count, double line_width_
         Regions centre = offset_regions(core, w / 2);
         if (centre.empty()) break;  // no room for this wall anywhere: the rest is infill
         add_loops(centre, k == 0 ? PathRole::outer_wall : PathRole::inner_wall, result.walls);
-        Regions narrow = open_regions(subtract_regions(remaining, offset_regions(centre, w / 2)), w / 4);
+        Regions narrow = open_regions(subtract_regions(remaining, offset_regions(centre, w / 2)), w / 8);
         gaps.insert(gaps.end(), narrow.begin(), narrow.end());
         remaining = std::move(core);
     }
-    // What is left is for the infill, where at least half a line fits.
-    remaining = open_regions(remaining, w / 4);
+    // What is left is for the infill, where at least a quarter line fits.
+    remaining = open_regions(remaining, w / 8);
     if (!gaps.empty()) {
         remaining.insert(remaining.end(), gaps.begin(), gaps.end());
         remaining = unite_regions(remaining);

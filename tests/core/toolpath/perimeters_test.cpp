@@ -46,8 +46,8 @@ TEST(Perimeters, HolesGetWallsToo) {
     EXPECT_EQ(around_hole, 2u);
 }
 
-TEST(Perimeters, RegionNarrowerThanHalfALineGetsNothing) {
-    WallSet set = generate_walls({testing::rectangle({0, 0}, {30, 0.15})}, 2, 0.4);
+TEST(Perimeters, RegionNarrowerThanAQuarterLineGetsNothing) {
+    WallSet set = generate_walls({testing::rectangle({0, 0}, {30, 0.08})}, 2, 0.4);
     EXPECT_TRUE(set.walls.empty());
     EXPECT_TRUE(set.inner_area.empty());
 }
