@@ -24,8 +24,10 @@ long long layer_shown(const json& s) { return s.value("layer_printing", -1LL) + 
 std::string ProgressView::bar_line(const json& s, int width) {
     double progress = s.value("progress", 0.0);
     int filled = static_cast<int>(std::lround(progress * width));
-    std::string bar = "[" + std::string(static_cast<std::size_t>(filled), '#') +
-                      std::string(static_cast<std::size_t>(width - filled), '.') + "]";
+    std::string bar(1, '[');
+    bar.append(static_cast<std::size_t>(filled), '#');
+    bar.append(static_cast<std::size_t>(width - filled), '.');
+    bar.push_back(']');
     char text[256];
     json remaining = s.value("remaining_s", json());
     std::snprintf(text, sizeof text, " %3.0f%% layer %lld/%lld (sliced %lld) %s elapsed, %s left, %lld resends, %s",

@@ -3,6 +3,8 @@
 
 #include <asio/post.hpp>
 
+#include "daemon/common/log.hpp"
+
 namespace lamina {
 
 void LinkChannel::open(link::PrinterLink& printer_link) {
@@ -24,6 +26,10 @@ void LinkChannel::finish() {
 }
 
 bool LinkChannel::ready() const {
+    if (link_)
+        log_debug("channel", std::string("ready? finished ") + (finished_ ? "yes" : "no") + ", connection " +
+                                 link::to_string(link_->connection_state()) + ", stream " +
+                                 link::to_string(link_->stream_state()));
     return link_ != nullptr && !finished_ && link_->connection_state() == link::ConnectionState::ready &&
            link_->stream_state() != link::StreamState::failed;
 }
