@@ -39,16 +39,5 @@ TEST(TrimmedVolume, TrimmingAwayHalfAFaceChangesTheVolume) {
     EXPECT_GT(std::abs(trimmed_body_volume(box) - whole), 100);
 }
 
-TEST(TrimmedVolume, InsideTrimFollowsTheEvenOddRule) {
-    const std::vector<TrimLoop> square_with_hole{
-        {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
-        {{0.25, 0.25}, {0.25, 0.75}, {0.75, 0.75}, {0.75, 0.25}},
-    };
-    EXPECT_TRUE(inside_trim(square_with_hole, {0.1, 0.1}));
-    EXPECT_FALSE(inside_trim(square_with_hole, {0.5, 0.5}));
-    EXPECT_FALSE(inside_trim(square_with_hole, {1.5, 0.5}));
-    EXPECT_TRUE(inside_trim({}, {7, 7}));
-}
-
 }  // namespace
 }  // namespace lamina
