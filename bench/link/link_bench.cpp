@@ -96,7 +96,7 @@ void BM_LinkThroughput(benchmark::State& state) {
     mock.baud = static_cast<unsigned>(state.range(1));
     mock.added_latency_ms = static_cast<double>(state.range(2));
     mock.speed_factor = 1000;  // motion is not the limit here
-    const auto lines = forty_byte_lines(1500);
+    const auto lines = forty_byte_lines(600);
     for (auto _ : state) {
         const StreamResult r = stream_through_mock(mock, window, lines);
         if (!r.error.empty()) {

@@ -2,11 +2,11 @@
 // direction, windows 1, 2 and 4: the mock's execution log shows every line
 // executed exactly once, in order. The mock runs its wire fast (1 Mbaud) and
 // its motion 100x accelerated to keep the sweep short. The default run covers
-// seeds 1-2 for every window; NoisyLine/DISABLED_FullSweep (CTest
-// drivers_integration_full_sweep, LABEL slow) covers seeds 1-20.
+// seeds 1-2 for every window with 2,000 lines (about a minute);
+// DISABLED_FullSweep (CTest drivers_integration_full_sweep, LABEL slow) runs
+// the 10,000 lines for seeds 1-20 x windows 1, 2, 4.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <tuple>
 
 #include "tests/drivers/integration/support/link_harness.hpp"
@@ -16,10 +16,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-class NoisyLine : public ::testing::TestWithParam<std::tuple<int, int>> {};
+class NoisyLine : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
 
 TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
-    const auto [seed, window] = GetParam();
+    const auto [seed, window, line_count] = GetParam();
     MockOptions mock;
     mock.baud = 1000000;
     mock.speed_factor = 100;
@@ -32,23 +32,26 @@ TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
     options.start_wait = 2s;
     LinkHarness harness(mock, options);
     ASSERT_EQ(harness.connect(), "");
-    const std::vector<std::string> program = short_moves(std::getenv("LAMINA_NOISE_LINES") ? std::atoi(std::getenv("LAMINA_NOISE_LINES")) : 10000);
+    const std::vector<std::string> program = short_moves(line_count);
     const auto failure = harness.stream(program, 600s);
     ASSERT_FALSE(failure) << failure->reason;
     EXPECT_EQ(check_executed_exactly_once(harness.executed_job(), program), "");
     int injected = 0;
     for (const MockLogEntry& entry : harness.mock().log()) injected += entry.is_fault() ? 1 : 0;
-    EXPECT_GT(injected, 500);  // the noise really happened
+    EXPECT_GT(injected, line_count / 20);  // the noise really happened
 }
 
-std::string name(const ::testing::TestParamInfo<std::tuple<int, int>>& info) {
-    return "seed" + std::to_string(std::get<0>(info.param)) + "_window" + std::to_string(std::get<1>(info.param));
+std::string name(const ::testing::TestParamInfo<std::tuple<int, int, int>>& info) {
+    return "seed" + std::to_string(std::get<0>(info.param)) + "_window" + std::to_string(std::get<1>(info.param)) +
+           "_lines" + std::to_string(std::get<2>(info.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(Representative, NoisyLine,
-                         ::testing::Combine(::testing::Values(1, 2), ::testing::Values(1, 2, 4)), name);
+                         ::testing::Combine(::testing::Values(1, 2), ::testing::Values(1, 2, 4), ::testing::Values(2000)),
+                         name);
 INSTANTIATE_TEST_SUITE_P(DISABLED_FullSweep, NoisyLine,
-                         ::testing::Combine(::testing::Range(1, 21), ::testing::Values(1, 2, 4)), name);
+                         ::testing::Combine(::testing::Range(1, 21), ::testing::Values(1, 2, 4), ::testing::Values(10000)),
+                         name);
 
 }  // namespace
 }  // namespace lamina::testing
