@@ -171,7 +171,7 @@ void Stack::start_daemon() {
             if (!options_.with_mock && options_.port.empty()) return;
             auto deadline = std::chrono::steady_clock::now() + 10s;
             while (std::chrono::steady_clock::now() < deadline) {
-                json info = call("printer.info");
+                json info = call("printer.info").value("result", json::object());
                 if (info.value("state", "") == "ready" || !options_.with_mock) return;
                 std::this_thread::sleep_for(50ms);
             }
