@@ -163,7 +163,8 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     for (int body : bodies) slice_body(body, z, layer, loops, body_loops, touches, diagnostics);
 
     std::vector<Ring> planar = planar_outlines(model, z, tau);
-    layer.regions = union_regions(loops, planar);
+    // Holes thinner than τ/10 are gaps between faces, bridged (issue 3).
+    layer.regions = union_regions(loops, planar, tau / 10);
     // A touch strictly inside another body's material is inside the union: not a touch.
     for (auto& [body, touch] : touches) {
         bool inside_other = std::all_of(touch.points.begin(), touch.points.end(), [&](Vec2 p) {

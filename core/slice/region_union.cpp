@@ -30,18 +30,32 @@ Ring to_ring(const ClipperLib::Path& path) {
     return ring;
 }
 
-void collect(const ClipperLib::PolyNode& node, std::vector<Region>& out) {
+double perimeter(const Ring& ring) {
+    double length = 0;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) length += distance(ring[i], ring[(i + 1) % n]);
+    return length;
+}
+
+// A hole narrower on average than `min_width` is a sliver between faces.
+bool is_sliver(const Ring& hole, double min_width) {
+    if (min_width <= 0) return false;
+    const double p = perimeter(hole);
+    return p > 0 && 2 * std::abs(signed_area(hole)) / p < min_width;
+}
+
+void collect(const ClipperLib::PolyNode& node, double min_hole_width, std::vector<Region>& out) {
     for (const ClipperLib::PolyNode* outer : node.Childs) {
         Region region;
         region.outer = to_ring(outer->Contour);
         if (std::abs(signed_area(region.outer)) >= min_area_mm2) {
             for (const ClipperLib::PolyNode* hole : outer->Childs) {
                 Ring ring = to_ring(hole->Contour);
-                if (std::abs(signed_area(ring)) >= min_area_mm2) region.holes.push_back(std::move(ring));
+                if (std::abs(signed_area(ring)) >= min_area_mm2 && !is_sliver(ring, min_hole_width))
+                    region.holes.push_back(std::move(ring));
             }
             out.push_back(std::move(region));
         }
-        for (const ClipperLib::PolyNode* hole : outer->Childs) collect(*hole, out);
+        for (const ClipperLib::PolyNode* hole : outer->Childs) collect(*hole, min_hole_width, out);
     }
 }
 
@@ -61,7 +75,8 @@ int winding_number(const Ring& ring, Vec2 p) {
 }
 
 std::vector<Region> union_regions(const std::vector<Ring>& loops,
-                                  const std::vector<Ring>& planar_outlines) {
+                                  const std::vector<Ring>& planar_outlines,
+                                  double min_hole_width_mm) {
     ClipperLib::Paths subject;
     for (const Ring& ring : loops)
         if (ring.size() >= 3) subject.push_back(to_path(ring, false));
@@ -74,7 +89,7 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
     ClipperLib::PolyTree tree;
     clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     std::vector<Region> regions;
-    collect(tree, regions);
+    collect(tree, min_hole_width_mm, regions);
     if (!planar.empty()) {
         // Planar where the union of the in-plane outlines overlaps the region.
         ClipperLib::Paths planar_union;

@@ -2,8 +2,10 @@
 // oriented closed loops and in-plane outlines under the non-zero rule, with
 // Clipper on integer coordinates (1e9 per mm, so loops a few µm apart stay
 // apart). Overlapping and touching bodies merge; a clockwise loop (a void)
-// becomes a hole; results without area are dropped. A region is planar when
-// an in-plane outline lies inside it.
+// becomes a hole; results without area are dropped, and so are holes whose
+// mean width (2·area / perimeter) is below `min_hole_width_mm`: the slivers
+// left where trimmed faces of a CAD model meet with gaps far below τ. A
+// region is planar when an in-plane outline lies inside it.
 #pragma once
 
 #include <vector>
@@ -15,7 +17,8 @@ namespace lamina {
 // loops: oriented (counter-clockwise outer, clockwise holes), each body's
 // loops together; planar_outlines: any orientation (made counter-clockwise).
 std::vector<Region> union_regions(const std::vector<Ring>& loops,
-                                  const std::vector<Ring>& planar_outlines);
+                                  const std::vector<Ring>& planar_outlines,
+                                  double min_hole_width_mm = 0);
 
 // Winding number of `ring` around p (non-zero: inside).
 int winding_number(const Ring& ring, Vec2 p);
