@@ -4,6 +4,4 @@ set(laminad_deps lamina_daemon_control lamina_daemon_job lamina_daemon_config la
     lamina_drivers lamina_core)
 lamina_add_executable(laminad DEPS ${laminad_deps})
 target_compile_definitions(laminad PRIVATE
-  LAMINA_VERSION="${PROJECT_VERSION}"
-  LAMINA_INSTALLED_PROFILES="${CMAKE_INSTALL_FULL_DATADIR}/lamina"
-  LAMINA_SOURCE_PROFILES="${PROJECT_SOURCE_DIR}/config")
+  LAMINA_VERSION="${PROJECT_VERSION}")

@@ -6,8 +6,10 @@
 #include "core/slice/layer_json.hpp"
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/layer_svg.hpp"
+#include "core/gcode/profile.hpp"
 #include "daemon/common/log.hpp"
 #include "daemon/common/model_loader.hpp"
+#include "daemon/common/profile_loader.hpp"
 #include "daemon/job/core_job_parts.hpp"
 #include "daemon/laminad/job_settings.hpp"
 
@@ -55,7 +57,8 @@ json Daemon::start_job(const rpc::Params& p) {
     double tolerance = 0.02;
     try {
         tolerance = take_tolerance(overrides, tolerance);
-        settings = load_job_settings(profile, material, overrides);
+        settings = load_print_settings(profile, material, overrides);
+        check_settings(settings);
     } catch (const InputError& e) {
         throw rpc::RpcError(rpc::invalid_params, e.what());
     }
