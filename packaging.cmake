@@ -12,7 +12,14 @@ install(FILES systemd/lamina.service systemd/lamina.socket DESTINATION ${LAMINA_
 install(FILES systemd/70-lamina-printers.rules DESTINATION ${LAMINA_UDEV_RULES_DIR})
 install(FILES systemd/lamina.sysusers DESTINATION lib/sysusers.d RENAME lamina.conf)
 install(FILES systemd/lamina.tmpfiles DESTINATION lib/tmpfiles.d RENAME lamina.conf)
-install(FILES config/lamina.json DESTINATION ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lamina)
+# laminad reads /etc/lamina/lamina.json when installed: the default prefix
+# (/usr/local) and the Debian package (/usr) both put it there.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr/local" OR CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(lamina_config_dir /etc/lamina)
+else()
+  set(lamina_config_dir ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lamina)
+endif()
+install(FILES config/lamina.json DESTINATION ${lamina_config_dir})
 foreach(folder printers materials schema)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/config/${folder})
     install(DIRECTORY config/${folder} DESTINATION ${CMAKE_INSTALL_DATADIR}/lamina)
