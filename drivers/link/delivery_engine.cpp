@@ -441,8 +441,19 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
 // line already acknowledged, or one the history cannot answer) is believed
 // only when the error line before it agrees or the same request comes twice
 // in a row; otherwise it is taken for noise and ignored (a quiet probe makes
-// the printer ask again).
+// the printer ask again). A line beyond last sent + 1 was never sent: an error
+// line that seems to agree is no evidence (noise can hit both the same way),
+// so only the same request three times in a row is believed — and then fails
+// the stream as outside the history.
 bool DeliveryEngine::plausible_request(long long n, long long requested) {
+    if (n > highest_sent_ + 1) {
+        error_last_line_.reset();
+        unsent_request_repeats_ = implausible_request_ == requested ? unsent_request_repeats_ + 1 : 1;
+        implausible_request_ = requested;
+        if (unsent_request_repeats_ >= 3) return true;
+        if (events_.log) events_.log("resend request for unsent line " + std::to_string(requested) + " ignored");
+        return false;
+    }
     const bool expected = n >= last_acknowledged_n_ + 1 && n <= highest_sent_ + 1;
     const bool corroborated = error_last_line_ && *error_last_line_ + 1 == requested;
     const bool repeated = implausible_request_ == requested;

@@ -173,6 +173,7 @@ private:
     // that follows (replies carry no checksum; noise can change a number).
     std::optional<long long> error_last_line_;
     std::optional<long long> implausible_request_;
+    int unsent_request_repeats_ = 0;  // the same request for a never-sent line, in a row
     std::optional<TimePoint> resend_ok_wait_until_;
     // Renumbering: until N0 M110 N0 is acknowledged, a request for the old
     // counter's next number means the M110 was lost.

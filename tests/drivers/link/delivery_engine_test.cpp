@@ -323,6 +323,9 @@ TEST(DeliveryEngine, ARequestForALineNeverSentIsOutsideTheHistory) {
     h.engine.start(source, h.now);
     h.reply("Resend: 50");
     EXPECT_FALSE(h.failure);
+    h.reply("Error:Line Number is not Last Line Number+1, Last Line: 49");
+    h.reply("Resend: 50");
+    EXPECT_FALSE(h.failure) << "a never-sent line needs three requests in a row";
     h.reply("Resend: 50");
     ASSERT_TRUE(h.failure);
     EXPECT_NE(h.failure->reason.find("resend outside history"), std::string::npos);
