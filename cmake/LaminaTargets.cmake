@@ -37,11 +37,11 @@ function(lamina_apply_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(LAMINA_SANITIZE)
-    # GCC 12's -Wrestrict / -Wstringop-* misfire inside std::string once the
+    # GCC 12's -Wrestrict, -Wstringop-* and -Wmaybe-uninitialized misfire in the standard library once the
     # sanitizers instrument it; the sanitizers themselves check those accesses.
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                            -fno-sanitize-recover=undefined -Wno-restrict -Wno-stringop-overflow
-                           -Wno-stringop-overread)
+                           -Wno-stringop-overread -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
