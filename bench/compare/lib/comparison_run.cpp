@@ -2,11 +2,10 @@
 #include "bench/compare/lib/comparison_run.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "bench/compare/lib/layer_score.hpp"
+#include "bench/compare/lib/cpu_clock.hpp"
 #include "bench/compare/lib/triangle_slicer.hpp"
 #include "core/mesh/tessellation.hpp"
 #include "core/model/examples.hpp"
@@ -15,11 +14,6 @@
 
 namespace lamina::compare {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 struct Height {
     double z;
@@ -38,26 +32,15 @@ std::vector<Height> heights_of(testing::SolidKind solid) {
     return out;
 }
 
-bool near_planar_face(testing::SolidKind solid, double z) {
-    for (double s : testing::special_heights(solid))
-        if (testing::is_planar_height(solid, s) && std::abs(z - s) <= 2e-3) return true;
-    return false;
-}
-
-Row blank_row(const std::string& model, Method method, double tolerance, const Height& h) {
+Row scored_row(const std::string& model, Method method, double tolerance, const Height& h, const Layer& layer,
+               const testing::ExactSection& exact, double ms) {
+    const LayerScore score = score_layer(layer, exact, tolerance);
     Row row;
     row.model = model;
     row.method = method;
     row.tolerance = tolerance;
     row.z = h.z;
     row.kind = h.kind;
-    return row;
-}
-
-Row scored_row(const std::string& model, Method method, double tolerance, const Height& h, const Layer& layer,
-               const testing::ExactSection& exact, double ms) {
-    const LayerScore score = score_layer(layer, exact, tolerance);
-    Row row = blank_row(model, method, tolerance, h);
     row.topology_errors = score.topology_errors;
     row.hausdorff = score.hausdorff;
     row.area_error = score.area_error;
@@ -67,42 +50,41 @@ Row scored_row(const std::string& model, Method method, double tolerance, const 
 }
 
 void run_tessellation(const std::string& name, testing::SolidKind solid, const Model& model, double t,
-                      RunResult& result, bool verbose) {
-    const auto t0 = Clock::now();
+                      const Plan& plan, RunResult& result, bool verbose) {
+    const double t0 = thread_cpu_ms();
     const Tessellation mesh = tessellate(model, t);
     const TriangleSlicer slicer(mesh.triangles, std::max(4 * t, 0.05));
-    result.preparations.push_back({name, Method::tessellation, t, slicer.triangle_count(), 0, ms_since(t0)});
+    result.preparations.push_back({name, Method::tessellation, t, slicer.triangle_count(), 0, thread_cpu_ms() - t0});
     for (const Height& h : heights_of(solid)) {
-        const auto t1 = Clock::now();
+        const double t1 = thread_cpu_ms();
         Layer layer = slicer.slice(h.z);
-        const double ms = ms_since(t1);
+        const double ms = thread_cpu_ms() - t1;
         const testing::ExactSection exact = testing::exact_section(solid, h.z);
         result.rows.push_back(scored_row(name, Method::tessellation, t, h, layer, exact, ms));
         if (h.kind == HeightKind::touch && t == kPictureChord)
             result.kept.push_back({name, h.z, Method::tessellation, t, std::move(layer)});
     }
     if (verbose) std::fprintf(stderr, "  %s tessellation t=%g: %zu triangles\n", name.c_str(), t, slicer.triangle_count());
+    if (plan.external) {
+        const LayerScorer score = [solid](const Layer& layer, double tolerance) {
+            return score_layer(layer, testing::exact_section(solid, layer.z), tolerance);
+        };
+        plan.external(name, t, mesh.triangles, score, result);
+    }
 }
 
 void run_point_based(const std::string& name, testing::SolidKind solid, const Model& model, double tau,
-                     const Plan& plan, RunResult& result, bool verbose) {
+                     RunResult& result, bool verbose) {
     const SliceSettings settings{tau, 0.2};
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_ms();
     const PatchIndex index = PatchIndex::build(model, settings);
     result.preparations.push_back(
-        {name, Method::point_based, tau, index.tiny_patch_count(), index.bezier_patch_count(), ms_since(t0)});
+        {name, Method::point_based, tau, index.tiny_patch_count(), index.bezier_patch_count(), thread_cpu_ms() - t0});
     LayerSlicer slicer(index, settings);
-    const double coarsest = *std::max_element(plan.point_tolerances.begin(), plan.point_tolerances.end());
     for (const Height& h : heights_of(solid)) {
-        if (!plan.full && tau < coarsest && near_planar_face(solid, h.z)) {
-            Row row = blank_row(name, Method::point_based, tau, h);
-            row.skipped = true;
-            result.rows.push_back(row);
-            continue;
-        }
-        const auto t1 = Clock::now();
+        const double t1 = thread_cpu_ms();
         Layer layer = slicer.slice(h.z);
-        const double ms = ms_since(t1);
+        const double ms = thread_cpu_ms() - t1;
         const testing::ExactSection exact = testing::exact_section(solid, h.z);
         result.rows.push_back(scored_row(name, Method::point_based, tau, h, layer, exact, ms));
         if (verbose && !result.rows.back().topology_errors.empty())
@@ -115,9 +97,30 @@ void run_point_based(const std::string& name, testing::SolidKind solid, const Mo
                               index.tiny_patch_count());
 }
 
+template <typename T>
+void move_into(std::vector<T>& to, std::vector<T>& from) {
+    to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+}
+
 }  // namespace
 
-const char* method_name(Method m) { return m == Method::tessellation ? "tessellation" : "point-based"; }
+void RunResult::append(RunResult other) {
+    move_into(rows, other.rows);
+    move_into(preparations, other.preparations);
+    move_into(external, other.external);
+    move_into(kept, other.kept);
+    move_into(exact_kept, other.exact_kept);
+}
+
+const char* method_name(Method m) {
+    switch (m) {
+        case Method::tessellation: return "tessellation";
+        case Method::point_based: return "point-based";
+        case Method::prusa_slicer: return "PrusaSlicer";
+        case Method::cura_engine: return "CuraEngine";
+    }
+    return "";
+}
 
 const char* height_kind_name(HeightKind k) {
     switch (k) {
@@ -125,6 +128,7 @@ const char* height_kind_name(HeightKind k) {
         case HeightKind::below: return "touch − 1e-3";
         case HeightKind::above: return "touch + 1e-3";
         case HeightKind::ordinary: return "ordinary";
+        case HeightKind::slicer_layer: return "the slicer's layer";
     }
     return "";
 }
@@ -143,18 +147,21 @@ std::optional<testing::SolidKind> oracle_solid(const std::string& name) {
     return std::nullopt;
 }
 
+RunResult run_model(const Plan& plan, const std::string& name, bool verbose) {
+    RunResult result;
+    const std::optional<testing::SolidKind> solid = oracle_solid(name);
+    if (!solid) return result;
+    if (verbose) std::fprintf(stderr, "%s\n", name.c_str());
+    const Model model = example_model(name);
+    for (double t : plan.chord_tolerances) run_tessellation(name, *solid, model, t, plan, result, verbose);
+    for (double tau : plan.point_tolerances) run_point_based(name, *solid, model, tau, result, verbose);
+    for (double s : testing::special_heights(*solid)) result.exact_kept.emplace_back(name, testing::exact_section(*solid, s));
+    return result;
+}
+
 RunResult run_comparison(const Plan& plan, bool verbose) {
     RunResult result;
-    for (const std::string& name : plan.models) {
-        const std::optional<testing::SolidKind> solid = oracle_solid(name);
-        if (!solid) continue;
-        if (verbose) std::fprintf(stderr, "%s\n", name.c_str());
-        const Model model = example_model(name);
-        for (double t : plan.chord_tolerances) run_tessellation(name, *solid, model, t, result, verbose);
-        for (double tau : plan.point_tolerances) run_point_based(name, *solid, model, tau, plan, result, verbose);
-        for (double s : testing::special_heights(*solid))
-            result.exact_kept.emplace_back(name, testing::exact_section(*solid, s));
-    }
+    for (const std::string& name : plan.models) result.append(run_model(plan, name, verbose));
     return result;
 }
 

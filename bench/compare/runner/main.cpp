@@ -1,17 +1,25 @@
-// bench_compare: slices every example model with the tessellation baseline
-// and the point-based slicer at the touch heights and ordinary heights,
-// scores each layer against the exact analytic section, and writes
-// docs/comparison.md with its SVG plots and pictures (issue 8). Single
-// threaded: the timings are of one core.
+// bench_compare: slices every example model and every shared STEP model with
+// the tessellation baseline and the point-based slicer at the touch heights
+// and ordinary heights, scores each layer against the exact section (the
+// analytic oracle, or OpenCASCADE's section for STEP models), runs
+// PrusaSlicer and CuraEngine on the same STL files where installed, and
+// writes docs/comparison.md with its SVG plots and pictures (issue 8).
+// Models run on `--jobs` worker threads (all STEP models on one of them:
+// OpenCASCADE is used from one thread); every per-layer time is the CPU
+// time of the thread that sliced it.
 //
 //   bench_compare --markdown FILE --svg-dir DIR --svg-link REL [--models a,b]
-//                 [--chord 0.5,0.1] [--tau 0.05,0.02] [--full] [--command TEXT]
-//                 [--work-dir DIR] [--quiet]
+//                 [--chord 0.5,0.1] [--tau 0.05,0.02] [--step-dir DIR]
+//                 [--jobs N] [--no-external] [--command TEXT] [--work-dir DIR] [--quiet]
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <exception>
 #include <fstream>
+#include <functional>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -20,6 +28,10 @@
 #include "bench/compare/lib/comparison_run.hpp"
 #include "bench/compare/runner/external_slicers.hpp"
 #include "bench/compare/runner/report.hpp"
+#include "core/model/examples.hpp"
+#ifdef LAMINA_COMPARE_WITH_CAD
+#include "bench/compare/cad/cad_run.hpp"
+#endif
 
 namespace {
 
@@ -33,19 +45,21 @@ std::vector<std::string> split(const std::string& s) {
     return out;
 }
 
+double positive_number(const std::string& item, const std::string& option) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(item, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != item.size() || !(v > 0)) throw std::invalid_argument(option + ": not a positive number: " + item);
+    return v;
+}
+
 std::vector<double> numbers(const std::string& s, const std::string& option) {
     std::vector<double> out;
-    for (const std::string& item : split(s)) {
-        std::size_t used = 0;
-        double v = 0;
-        try {
-            v = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used != item.size() || !(v > 0)) throw std::invalid_argument(option + ": not a positive number: " + item);
-        out.push_back(v);
-    }
+    for (const std::string& item : split(s)) out.push_back(positive_number(item, option));
     return out;
 }
 
@@ -73,46 +87,125 @@ std::string utc_now() {
     return b;
 }
 
-int run(int argc, char** argv) {
+struct Options {
     Plan plan;
-    plan.models = {"sphere", "torus", "cone", "cylinder", "box", "stepped", "two_spheres", "hollow_sphere"};
-    std::string markdown, svg_dir, svg_link = "comparison", work_dir = "/tmp/lamina_compare", command;
-    bool verbose = true;
+    std::vector<std::string> only;  // --models: example names and STEP file names
+    std::string markdown, svg_dir, svg_link = "comparison", work_dir = "/tmp/lamina_compare", command, step_dir;
+    bool verbose = true, external = true;
+    int jobs = 2;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
             if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--markdown") markdown = value();
-        else if (a == "--svg-dir") svg_dir = value();
-        else if (a == "--svg-link") svg_link = value();
-        else if (a == "--work-dir") work_dir = value();
-        else if (a == "--models") plan.models = split(value());
-        else if (a == "--chord") plan.chord_tolerances = numbers(value(), a);
-        else if (a == "--tau") plan.point_tolerances = numbers(value(), a);
-        else if (a == "--command") command = value();
-        else if (a == "--full") plan.full = true;
-        else if (a == "--quiet") verbose = false;
+        if (a == "--markdown") o.markdown = value();
+        else if (a == "--svg-dir") o.svg_dir = value();
+        else if (a == "--svg-link") o.svg_link = value();
+        else if (a == "--work-dir") o.work_dir = value();
+        else if (a == "--models") o.only = split(value());
+        else if (a == "--chord") o.plan.chord_tolerances = numbers(value(), a);
+        else if (a == "--tau") o.plan.point_tolerances = numbers(value(), a);
+        else if (a == "--step-dir") o.step_dir = value();
+        else if (a == "--jobs") o.jobs = static_cast<int>(positive_number(value(), a));
+        else if (a == "--no-external") o.external = false;
+        else if (a == "--command") o.command = value();
+        else if (a == "--quiet") o.verbose = false;
         else throw std::invalid_argument("unknown option " + a);
     }
-    if (markdown.empty() || svg_dir.empty()) throw std::invalid_argument("--markdown and --svg-dir are required");
-    for (const std::string& m : plan.models)
-        if (!oracle_solid(m)) throw std::invalid_argument("model '" + m + "' has no exact oracle");
+    if (o.markdown.empty() || o.svg_dir.empty()) throw std::invalid_argument("--markdown and --svg-dir are required");
+    return o;
+}
+
+bool wanted(const Options& o, const std::string& name) {
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
+}
+
+// Runs the tasks on `jobs` threads; the results keep the tasks' order.
+std::vector<RunResult> run_tasks(const std::vector<std::function<RunResult()>>& tasks, int jobs) {
+    std::vector<RunResult> results(tasks.size());
+    std::vector<std::exception_ptr> errors(tasks.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t k = next++; k < tasks.size(); k = next++) {
+            try {
+                results[k] = tasks[k]();
+            } catch (...) {
+                errors[k] = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+    return results;
+}
+
+int run(int argc, char** argv) {
+    Options o = parse(argc, argv);
     RunContext context;
-    context.command = command.empty() ? std::string(argv[0]) : command;
+    context.command = o.command.empty() ? std::string(argv[0]) : o.command;
     context.date_utc = utc_now();
     context.machine = machine_description();
+    context.jobs = o.jobs;
+    for (const char* m : {"sphere", "torus", "cone", "cylinder", "box", "stepped", "two_spheres", "hollow_sphere"})
+        if (wanted(o, m)) o.plan.models.push_back(m);
+    for (const std::string& m : o.only)
+        if (oracle_solid(m) && std::find(o.plan.models.begin(), o.plan.models.end(), m) == o.plan.models.end())
+            o.plan.models.push_back(m);
+    context.example_models = o.plan.models;
+    const ExternalSlicers found = find_external_slicers(o.work_dir);
+    context.external_slicers = describe(found);
+    context.external_settings = external_settings_description();
+    if (o.external) o.plan.external = external_slicer_hook(found);
+    else context.external_slicers += "- not run (--no-external)\n";
+
+    std::vector<std::function<RunResult()>> tasks;
+    std::mutex failures_mutex;
+#ifdef LAMINA_COMPARE_WITH_CAD
+    std::vector<CadModelFile> step_files;
+    if (!o.step_dir.empty())
+        for (const CadModelFile& file : shared_step_models(o.step_dir))
+            if (wanted(o, file.name)) step_files.push_back(file), context.step_models.push_back(file.name);
+    context.step_note = o.step_dir.empty()
+        ? "No STEP models in this run (no --step-dir)."
+        : "From " + o.step_dir + ": every *.step and *.stp file. The IGES files there (occt_hammer.iges, "
+          "occt_bearing.iges) are left out: they are surface models without a solid (no exact regions to compare "
+          "with), the bearing's declared units make it 0.1 mm wide, and importing the hammer alone took over 200 s "
+          "and 3.6 GB here.";
+    if (!step_files.empty())  // first: the longest task
+        tasks.push_back([&] {
+            RunResult all;
+            std::vector<std::string> failures;
+            for (const CadModelFile& file : step_files) all.append(run_cad_model(o.plan, file, o.verbose, failures));
+            const std::lock_guard<std::mutex> lock(failures_mutex);
+            context.failures.insert(context.failures.end(), failures.begin(), failures.end());
+            return all;
+        });
+#else
+    context.step_note = "No STEP models in this run: this build has no OpenCASCADE (the STEP importer is not built).";
+#endif
+    for (const std::string& name : o.plan.models) tasks.push_back([&o, name] { return run_model(o.plan, name, o.verbose); });
+    for (const std::string& m : o.only)
+        if (!oracle_solid(m) && std::find(context.step_models.begin(), context.step_models.end(), m) == context.step_models.end())
+            throw std::invalid_argument("model '" + m + "' is neither an example model nor a STEP file of --step-dir");
+
     const auto t0 = std::chrono::steady_clock::now();
-    const RunResult result = run_comparison(plan, verbose);
+    RunResult result;
+    for (RunResult& r : run_tasks(tasks, o.jobs)) result.append(std::move(r));
     context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    context.external_slicers = run_external_slicers(plan.models, work_dir);
-    write_report(result, plan, context, markdown, svg_dir, svg_link);
+    write_report(result, o.plan, context, o.markdown, o.svg_dir, o.svg_link);
     std::size_t point_errors = 0;
     for (const Row& r : result.rows)
         if (r.method == Method::point_based && !r.topology_errors.empty()) ++point_errors;
     std::fprintf(stderr, "wrote %s (%zu rows, %.1f s; point-based layers with topology errors: %zu)\n",
-                 markdown.c_str(), result.rows.size(), context.total_seconds, point_errors);
+                 o.markdown.c_str(), result.rows.size(), context.total_seconds, point_errors);
     return 0;
 }
 

@@ -6,11 +6,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "bench/compare/runner/svg_plot.hpp"
+#include "core/geometry/box.hpp"
 
 namespace lamina::compare {
 namespace {
@@ -33,28 +36,31 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-std::string tol_label(Method m, double t) { return std::string(m == Method::tessellation ? "t=" : "τ=") + f(t, "%g"); }
+bool is_external(Method m) { return m == Method::prusa_slicer || m == Method::cura_engine; }
+
+std::string tol_label(Method m, double t) { return std::string(m == Method::point_based ? "τ=" : "t=") + f(t, "%g"); }
+
+using ModelSet = std::set<std::string>;
 
 struct Summary {
-    int layers = 0, skipped = 0, with_topology_errors = 0, topology_errors = 0, touch_layers_wrong = 0;
+    int layers = 0, with_topology_errors = 0, topology_errors = 0, touch_layers_wrong = 0;
     std::vector<double> hausdorff, area, ms;
     double max_hausdorff = 0, max_area = 0;
     double max_hausdorff_ordinary = 0;  // at the ordinary heights only: accuracy without topology changes
 };
 
-Summary summarize(const std::vector<Row>& rows, Method m, double t) {
+Summary summarize(const std::vector<Row>& rows, Method m, double t, const ModelSet& models) {
     Summary s;
     for (const Row& r : rows) {
-        if (r.method != m || r.tolerance != t) continue;
-        if (r.skipped) { ++s.skipped; continue; }
+        if (r.method != m || r.tolerance != t || !models.count(r.model)) continue;
         ++s.layers;
         s.topology_errors += static_cast<int>(r.topology_errors.size());
         if (!r.topology_errors.empty()) {
             ++s.with_topology_errors;
-            if (r.kind != HeightKind::ordinary) ++s.touch_layers_wrong;
+            if (r.kind != HeightKind::ordinary && r.kind != HeightKind::slicer_layer) ++s.touch_layers_wrong;
         }
         if (r.hausdorff >= 0) s.hausdorff.push_back(r.hausdorff), s.max_hausdorff = std::max(s.max_hausdorff, r.hausdorff);
-        if (r.hausdorff >= 0 && r.kind == HeightKind::ordinary)
+        if (r.hausdorff >= 0 && (r.kind == HeightKind::ordinary || r.kind == HeightKind::slicer_layer))
             s.max_hausdorff_ordinary = std::max(s.max_hausdorff_ordinary, r.hausdorff);
         s.area.push_back(r.area_error);
         s.max_area = std::max(s.max_area, r.area_error);
@@ -63,74 +69,116 @@ Summary summarize(const std::vector<Row>& rows, Method m, double t) {
     return s;
 }
 
-std::vector<std::pair<Method, double>> columns(const Plan& plan) {
+// The (method, tolerance) columns that have rows, in a fixed order.
+std::vector<std::pair<Method, double>> columns(const Plan& plan, const RunResult& r, bool with_external) {
     std::vector<std::pair<Method, double>> out;
     for (double t : plan.chord_tolerances) out.emplace_back(Method::tessellation, t);
     for (double t : plan.point_tolerances) out.emplace_back(Method::point_based, t);
+    if (with_external)
+        for (Method m : {Method::prusa_slicer, Method::cura_engine})
+            for (double t : plan.chord_tolerances)
+                if (std::any_of(r.rows.begin(), r.rows.end(), [&](const Row& row) { return row.method == m && row.tolerance == t; }))
+                    out.emplace_back(m, t);
     return out;
 }
 
-void summary_table(std::ostringstream& md, const RunResult& r, const Plan& plan) {
+void summary_table(std::ostringstream& md, const RunResult& r, const Plan& plan, const ModelSet& models) {
     md << "| method | tolerance | layers | layers with topology errors | of them at/near touch heights | topology "
           "errors | median Hausdorff (mm) | max Hausdorff (mm) | median area error (mm²) | max area error (mm²) | "
-          "median time per layer (ms) | skipped |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (auto [m, t] : columns(plan)) {
-        const Summary s = summarize(r.rows, m, t);
+          "median CPU time per layer (ms) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (auto [m, t] : columns(plan, r, true)) {
+        const Summary s = summarize(r.rows, m, t, models);
+        if (s.layers == 0) continue;
         md << "| " << method_name(m) << " | " << tol_label(m, t) << " | " << s.layers << " | " << s.with_topology_errors
-           << " | " << s.touch_layers_wrong << " | " << s.topology_errors << " | " << f(median(s.hausdorff)) << " | "
-           << f(s.max_hausdorff) << " | " << f(median(s.area)) << " | " << f(s.max_area) << " | " << f(median(s.ms))
-           << " | " << s.skipped << " |\n";
+           << " | " << (is_external(m) ? std::string("–") : std::to_string(s.touch_layers_wrong)) << " | "
+           << s.topology_errors << " | " << f(median(s.hausdorff)) << " | " << f(s.max_hausdorff) << " | "
+           << f(median(s.area)) << " | " << f(s.max_area) << " | " << f(median(s.ms)) << " |\n";
     }
 }
 
-void size_table(std::ostringstream& md, const RunResult& r, const Plan& plan) {
+void size_table(std::ostringstream& md, const RunResult& r, const Plan& plan, const std::vector<std::string>& models) {
     md << "| model |";
-    for (auto [m, t] : columns(plan)) md << " " << (m == Method::tessellation ? "triangles " : "tiny patches ") << tol_label(m, t) << " |";
+    const auto cols = columns(plan, r, false);
+    for (auto [m, t] : cols) md << " " << (m == Method::tessellation ? "triangles " : "tiny patches ") << tol_label(m, t) << " |";
     md << "\n|---|";
-    for (std::size_t k = 0; k < columns(plan).size(); ++k) md << "---|";
+    for (std::size_t k = 0; k < cols.size(); ++k) md << "---|";
     md << "\n";
-    for (const std::string& model : plan.models) {
+    for (const std::string& model : models) {
         md << "| " << model << " |";
-        for (auto [m, t] : columns(plan))
+        for (auto [m, t] : cols) {
+            std::string text = " – |";
             for (const Preparation& p : r.preparations)
-                if (p.model == model && p.method == m && p.tolerance == t)
-                    md << " " << p.elements << (m == Method::point_based ? " (" + std::to_string(p.bezier_patches) + " Bézier)" : "")
-                       << ", " << f(p.prepare_ms) << " ms |";
+                if (p.model == model && p.method == m && p.tolerance == t) {
+                    std::ostringstream c;
+                    c << " " << p.elements;
+                    if (m == Method::point_based) c << " (" << p.bezier_patches << " Bézier)";
+                    c << ", " << f(p.prepare_ms) << " ms |";
+                    text = c.str();
+                }
+            md << text;
+        }
         md << "\n";
     }
 }
 
 std::string cell(const Row& r) {
-    if (r.skipped) return "skipped";
-    std::string s = r.topology_errors.empty() ? "✓" : "✗" + std::to_string(r.topology_errors.size());
-    return s + " " + (r.hausdorff < 0 ? std::string("–") : f(r.hausdorff, "%.2g"));
+    std::ostringstream c;
+    if (r.topology_errors.empty()) c << "✓";
+    else c << "✗" << r.topology_errors.size();
+    c << " " << (r.hausdorff < 0 ? std::string("–") : f(r.hausdorff, "%.2g"));
+    return c.str();
 }
 
-void model_tables(std::ostringstream& md, const RunResult& r, const Plan& plan) {
-    for (const std::string& model : plan.models) {
+void model_tables(std::ostringstream& md, const RunResult& r, const Plan& plan, const std::vector<std::string>& models) {
+    const auto cols = columns(plan, r, false);
+    for (const std::string& model : models) {
         md << "\n### " << model << "\n\n| z | height | exact area (mm²) |";
-        for (auto [m, t] : columns(plan)) md << " " << (m == Method::tessellation ? "tess " : "point ") << tol_label(m, t) << " |";
+        for (auto [m, t] : cols) md << " " << (m == Method::tessellation ? "tess " : "point ") << tol_label(m, t) << " |";
         md << "\n|---|---|---|";
-        for (std::size_t k = 0; k < columns(plan).size(); ++k) md << "---|";
+        for (std::size_t k = 0; k < cols.size(); ++k) md << "---|";
         md << "\n";
         std::map<double, std::vector<const Row*>> by_z;
         for (const Row& row : r.rows)
-            if (row.model == model) by_z[row.z].push_back(&row);
+            if (row.model == model && !is_external(row.method)) by_z[row.z].push_back(&row);
         for (const auto& [z, rows] : by_z) {
             md << "| " << f(z, "%.4f") << " | " << height_kind_name(rows.front()->kind) << " | "
                << f(rows.front()->exact_area, "%.1f") << " |";
-            for (auto [m, t] : columns(plan))
+            for (auto [m, t] : cols) {
+                std::string text = " – |";
                 for (const Row* row : rows)
-                    if (row->method == m && row->tolerance == t) md << " " << cell(*row) << " |";
+                    if (row->method == m && row->tolerance == t) {
+                        std::ostringstream c;
+                        c << " " << cell(*row) << " |";
+                        text = c.str();
+                    }
+                md << text;
+            }
             md << "\n";
         }
     }
 }
 
-void error_list(std::ostringstream& md, const RunResult& r, Method m) {
+void external_table(std::ostringstream& md, const RunResult& r) {
+    md << "| model | slicer | STL t | triangles | process wall time (s) | process CPU time (s) | layers | scored "
+          "layers | with topology errors | median Hausdorff (mm) | max Hausdorff (mm) |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const ExternalRun& run : r.external) {
+        md << "| " << run.model << " | " << method_name(run.method) << " | " << f(run.tolerance, "%g") << " | "
+           << run.triangles << " | " << f(run.wall_s, "%.2f") << " | " << f(run.cpu_s, "%.2f") << " | ";
+        if (!run.ok) {
+            md << "failed: " << run.failure << " | – | – | – | – |\n";
+            continue;
+        }
+        Summary s = summarize(r.rows, run.method, run.tolerance, {run.model});
+        md << run.layers << " | " << run.scored_layers << " | " << s.with_topology_errors << " | "
+           << f(median(s.hausdorff)) << " | " << f(s.max_hausdorff) << " |\n";
+    }
+}
+
+void error_list(std::ostringstream& md, const RunResult& r, Method m, const ModelSet& models) {
     int n = 0;
     for (const Row& row : r.rows) {
-        if (row.method != m || row.topology_errors.empty()) continue;
+        if (row.method != m || row.topology_errors.empty() || !models.count(row.model)) continue;
         ++n;
         md << "- " << row.model << " z=" << f(row.z, "%.4f") << " (" << height_kind_name(row.kind) << "), "
            << tol_label(m, row.tolerance) << ":";
@@ -141,12 +189,13 @@ void error_list(std::ostringstream& md, const RunResult& r, Method m) {
 }
 
 // One method's curve against tolerance: what = 0 max Hausdorff at the
-// ordinary heights, 1 median
-// time per layer, 2 percentage of layers with topology errors.
-PlotSeries series(const RunResult& r, const Plan& plan, Method m, const std::string& color, int what) {
+// ordinary heights, 1 median CPU time per layer, 2 percentage of layers
+// with topology errors.
+PlotSeries series(const RunResult& r, const Plan& plan, Method m, const std::string& color, int what, const ModelSet& models) {
     PlotSeries s{method_name(m), color, {}};
-    for (double t : m == Method::tessellation ? plan.chord_tolerances : plan.point_tolerances) {
-        const Summary sum = summarize(r.rows, m, t);
+    for (double t : m == Method::point_based ? plan.point_tolerances : plan.chord_tolerances) {
+        const Summary sum = summarize(r.rows, m, t, models);
+        if (sum.layers == 0) continue;
         const double y = what == 0 ? sum.max_hausdorff_ordinary : what == 1 ? median(sum.ms)
                                    : 100.0 * sum.with_topology_errors / std::max(1, sum.layers);
         if (what == 2 || y > 0) s.points.emplace_back(t, y);  // log axes cannot show 0
@@ -154,22 +203,46 @@ PlotSeries series(const RunResult& r, const Plan& plan, Method m, const std::str
     return s;
 }
 
-void plots(std::ostringstream& md, const RunResult& r, const Plan& plan, const std::string& dir, const std::string& link) {
+void plots(std::ostringstream& md, const RunResult& r, const Plan& plan, const ModelSet& models,
+           const std::string& prefix, const std::string& dir, const std::string& link) {
     const std::vector<std::pair<std::string, std::pair<PlotSpec, int>>> specs{
         {"error_vs_tolerance.svg", {{"Max Hausdorff error at the ordinary heights", "tolerance t or τ (mm)", "mm"}, 0}},
         {"topology_vs_tolerance.svg", {{"Layers with topology errors", "tolerance t or τ (mm)", "% of layers", false}, 2}},
-        {"time_vs_tolerance.svg", {{"Median time per layer", "tolerance t or τ (mm)", "ms"}, 1}}};
+        {"time_vs_tolerance.svg", {{"Median CPU time per layer", "tolerance t or τ (mm)", "ms"}, 1}}};
+    const std::vector<std::pair<Method, std::string>> methods{{Method::tessellation, "#e6550d"},
+                                                              {Method::point_based, "#3182bd"},
+                                                              {Method::prusa_slicer, "#31a354"},
+                                                              {Method::cura_engine, "#756bb1"}};
     for (const auto& [file, spec] : specs) {
-        write_file(dir + "/" + file, line_plot_svg(spec.first, {series(r, plan, Method::tessellation, "#e6550d", spec.second),
-                                                                 series(r, plan, Method::point_based, "#3182bd", spec.second)}));
-        md << "![" << spec.first.title << "](" << link << "/" << file << ")\n\n";
+        std::vector<PlotSeries> all;
+        for (const auto& [m, color] : methods) {
+            PlotSeries s = series(r, plan, m, color, spec.second, models);
+            if (!s.points.empty()) all.push_back(std::move(s));
+        }
+        write_file(dir + "/" + prefix + file, line_plot_svg(spec.first, all));
+        md << "![" << spec.first.title << "](" << link << "/" << prefix << file << ")\n\n";
     }
 }
 
 const Row* find_row(const RunResult& r, const std::string& model, double z, Method m, double t) {
     for (const Row& row : r.rows)
-        if (row.model == model && row.z == z && row.method == m && row.tolerance == t && !row.skipped) return &row;
+        if (row.model == model && row.z == z && row.method == m && row.tolerance == t) return &row;
     return nullptr;
+}
+
+// The square window of the pictures: the exact section's extent with a margin.
+std::pair<Vec2, Vec2> window_of(const testing::ExactSection& exact, const Layer* a, const Layer* b) {
+    Box2 box;
+    for (const testing::ExactRegion& region : exact.regions)
+        for (Vec2 p : region.outer.sample(region.outer.length() / 64 + 1e-9)) box.add(p);
+    for (const Layer* layer : {a, b})
+        for (const Region& region : layer->regions)
+            for (Vec2 p : region.outer) box.add(p);
+    for (const testing::ExactTouch& t : exact.touches)
+        for (Vec2 p : t.points) box.add(p);
+    if (box.empty()) return {{-25, -25}, {25, 25}};
+    const double margin = 0.06 * std::max({box.max.x - box.min.x, box.max.y - box.min.y, 1.0});
+    return {{box.min.x - margin, box.min.y - margin}, {box.max.x + margin, box.max.y + margin}};
 }
 
 void pictures(std::ostringstream& md, const RunResult& r, const std::string& dir, const std::string& link) {
@@ -183,24 +256,72 @@ void pictures(std::ostringstream& md, const RunResult& r, const std::string& dir
         for (const KeptLayer& k : r.kept)
             if (k.model == model && k.z == exact.z) (k.method == Method::tessellation ? tl : pl) = &k.layer;
         if (!tl || !pl) continue;
-        Vec2 lo{-25, -25}, hi{25, 25};
-        if (model == "cylinder") lo = {-32, -32}, hi = {32, 32};
-        auto caption = [](const char* what, const Row& row) {
-            return std::string(what) + ": " + (row.topology_errors.empty() ? "topology right" : std::to_string(row.topology_errors.size()) + " topology error(s)");
+        const auto [lo, hi] = window_of(exact, tl, pl);
+        auto caption = [](const std::string& what, const Row& row) {
+            return what + ": " + (row.topology_errors.empty() ? "topology right" : std::to_string(row.topology_errors.size()) + " topology error(s)");
         };
-        const std::string file = model + "_z" + f(exact.z, "%.3f") + ".svg";
+        std::string stem = model;
+        std::replace_if(stem.begin(), stem.end(), [](char c) { return c == '.' || c == ' '; }, '_');
+        const std::string file = stem + "_z" + f(exact.z, "%.3f") + ".svg";
         write_file(dir + "/" + file,
                    layer_panels_svg(model + " at z = " + f(exact.z, "%.4f") + " (touch height)",
                                     {{"exact section", "", nullptr, &exact},
-                                     {caption(("tessellation t=" + f(kPictureChord, "%g")).c_str(), *tess),
+                                     {caption("tessellation t=" + f(kPictureChord, "%g"), *tess),
                                       tess->topology_errors.empty() ? "" : tess->topology_errors.front(), tl, nullptr},
-                                     {caption(("point-based τ=" + f(kPicturePoint, "%g")).c_str(), *point),
+                                     {caption("point-based τ=" + f(kPicturePoint, "%g"), *point),
                                       point->topology_errors.empty() ? "" : point->topology_errors.front(), pl, nullptr}},
                                     lo, hi));
         md << "![" << model << " z=" << f(exact.z, "%.4f") << "](" << link << "/" << file << ")\n\n";
         ++n;
     }
     if (n == 0) md << "At no touch height did the two pictured methods differ in their number of topology errors.\n\n";
+}
+
+void header(std::ostringstream& md, const RunContext& context) {
+    md << "# Point-based versus tessellation-based slicing\n\n"
+       << "*Generated by `bench/compare/run` — do not edit by hand; every number below is the runner's.*\n\n"
+       << "- Date of the run (UTC): " << context.date_utc << "\n- Command: `" << context.command << "`\n- Machine: "
+       << context.machine << "\n- Wall time of the measurements: " << f(context.total_seconds, "%.1f") << " s on "
+       << context.jobs << " worker thread(s)\n\n"
+       << "Every model is sliced at its touch heights, 1e-3 mm below and above them, and at ordinary heights, by "
+          "two methods: the **tessellation** baseline (the model tessellated at chord tolerance t, then "
+          "triangle–plane intersection, chaining by shared edge ids, gap closing, non-zero fill) and the "
+          "**point-based** slicer at manufacturing tolerance τ. Each layer is compared with the exact section at "
+          "the method's own tolerance. *Topology errors* are wrong numbers of regions or holes, missing or "
+          "spurious regions, a wrong planar flag or ring orientation and, for the example models, missing or "
+          "spurious touch features (point, line, curve; the side of the material); the Hausdorff error is the "
+          "symmetric distance between the output rings and the exact curves; the area error is |output − exact| "
+          "area. Times are the CPU time of the slicing thread per layer (the machine is shared, so wall-clock "
+          "times would measure the other users); preparation times (tessellation, patch index) are in the "
+          "model-size tables.\n\n"
+       << "- **Example models** (" << context.example_models.size()
+       << "): the built-in exact NURBS solids; the exact answer is the analytic oracle "
+          "(tests/core/slice/support/exact_sections), touch heights are where the plane touches the surface at a "
+          "point, a line, a curve or a planar face; the tessellation is Lamina's own (core/mesh).\n"
+       << "- **Shared STEP models** (" << context.step_models.size()
+       << "): imported by Lamina's STEP importer (daemon/cad_import) for the point-based slicer and meshed by "
+          "OpenCASCADE's BRepMesh (chord deflection t, angular deflection 0.5 rad) for the baseline; the exact "
+          "answer is OpenCASCADE's plane section (BRepAlgoAPI_Section, discretised within 1e-4 mm, filled per "
+          "solid and united over solids; at a planar face's height the closure of the section, with the regions "
+          "holding the face flagged planar). Touch heights are the heights of the horizontal planar faces (at "
+          "most six per model, evenly spread); touch features are not scored, since a polygon section has none. "
+       << context.step_note << "\n\n";
+}
+
+ModelSet set_of(const std::vector<std::string>& v) { return {v.begin(), v.end()}; }
+
+void part(std::ostringstream& md, const RunResult& result, const Plan& plan, const std::vector<std::string>& models,
+          const std::string& title, const std::string& prefix, const std::string& svg_dir, const std::string& svg_link) {
+    if (models.empty()) return;
+    md << "## " << title << ": summary\n\n";
+    summary_table(md, result, plan, set_of(models));
+    md << "\n";
+    plots(md, result, plan, set_of(models), prefix, svg_dir, svg_link);
+    md << "### " << title << ": model size and preparation\n\nTriangles of the tessellation (and the CPU time to "
+          "tessellate and weld) against the point-based slicer's tiny patches (and the CPU time to import and "
+          "build the patch index).\n\n";
+    size_table(md, result, plan, models);
+    md << "\n";
 }
 
 }  // namespace
@@ -211,43 +332,46 @@ void write_report(const RunResult& result, const Plan& plan, const RunContext& c
     for (const auto& entry : std::filesystem::directory_iterator(svg_dir))
         if (entry.path().extension() == ".svg") std::filesystem::remove(entry.path());
     std::ostringstream md;
-    md << "# Point-based versus tessellation-based slicing\n\n"
-       << "*Generated by `bench/compare/run` — do not edit by hand; every number below is the runner's.*\n\n"
-       << "- Date of the run (UTC): " << context.date_utc << "\n- Command: `" << context.command << "`\n- Machine: "
-       << context.machine << "\n- Wall time of the measurements: " << f(context.total_seconds, "%.1f") << " s\n\n"
-       << "Every example model is sliced at its touch heights (where the plane touches the surface at a point, "
-          "a line, a curve or a planar face), 1e-3 mm below and above them, and at ordinary heights, by two "
-          "methods: the **tessellation** baseline (the model tessellated at chord tolerance t, then "
-          "triangle–plane intersection, chaining by shared edge ids, gap closing, non-zero fill) and the "
-          "**point-based** slicer at manufacturing tolerance τ. Each layer is compared with the exact analytic "
-          "section (tests/core/slice/support/exact_sections) at the method's own tolerance: *topology errors* are "
-          "wrong numbers of regions or holes, missing or spurious touch features (point, line, curve; the side "
-          "of the material), a wrong planar flag or ring orientation; the Hausdorff error is the symmetric "
-          "distance between the output rings and the exact curves; the area error is |output − exact| area. "
-          "Times are single-threaded wall-clock times per layer (the tessellation's and patch index's "
-          "preparation times are in the model-size table).\n\n"
-       << "## Summary\n\n";
-    summary_table(md, result, plan);
-    md << "\nSkipped: point-based layers on or within 2 µm of a large planar face at τ below the coarsest "
-          "τ (their cost grows as area/τ²); `bench/compare/run --full` slices them too.\n\n## Plots\n\n";
-    plots(md, result, plan, svg_dir, svg_link);
-    md << "## Model size and preparation\n\nTriangles of the tessellation (and the time to tessellate and weld) "
-          "against the point-based slicer's tiny patches (and the time to build the patch index).\n\n";
-    size_table(md, result, plan);
-    md << "\n## Layers at the touch heights where the methods differ\n\nExact section, tessellation at t="
+    header(md, context);
+    for (const std::string& failure : context.failures) md << "- **Not run**: " << failure << "\n";
+    if (!context.failures.empty()) md << "\n";
+    part(md, result, plan, context.example_models, "Example models", "", svg_dir, svg_link);
+    part(md, result, plan, context.step_models, "Shared STEP models", "step_", svg_dir, svg_link);
+    md << "## Other slicers\n\n" << context.external_slicers << "\n";
+    if (!result.external.empty()) {
+        md << "Each ran on the STL file of the tessellation at each t (the same triangles as the baseline) with "
+           << context.external_settings << ". The whole process is timed (its wall time and its own CPU time); "
+              "the CPU time per layer in the summaries is the process's CPU time over its layers. Their layers "
+              "are read back from the G-code: the outer walls of each layer, filled even-odd and offset outwards "
+              "by half the 0.4 mm line width, rebuild the slice contour, which is scored against the exact section "
+              "at the layer's slicing plane (the middle of the layer; at most 40 layers per run, the first layer "
+              "left out). The rebuilt contour includes their path generation (simplification, seam gaps, walls "
+              "that cannot be printed in features thinner than a line), so their Hausdorff error is an upper "
+              "bound on their slicing error; the region and hole counts are exact. Touch heights cannot be asked "
+              "of them: they slice at the middle of each layer.\n\n";
+        external_table(md, result);
+        md << "\n";
+    }
+    md << "## Layers at the touch heights where the methods differ\n\nExact section, tessellation at t="
        << f(kPictureChord, "%g") << " and point-based at τ=" << f(kPicturePoint, "%g")
        << ". Blue: material regions; red: touch features.\n\n";
     pictures(md, result, svg_dir, svg_link);
+    std::vector<std::string> all = context.example_models;
+    all.insert(all.end(), context.step_models.begin(), context.step_models.end());
     md << "## Per model\n\nEach cell: ✓ (topology right) or ✗n (n topology errors), then the symmetric Hausdorff "
           "error in mm (– when one of output and exact section is empty).\n";
-    model_tables(md, result, plan);
+    model_tables(md, result, plan, all);
     md << "\n## Topology errors of the point-based slicer\n\n";
-    error_list(md, result, Method::point_based);
+    error_list(md, result, Method::point_based, set_of(all));
     md << "\n## Topology errors of the tessellation baseline\n\n<details><summary>All of them</summary>\n\n";
-    error_list(md, result, Method::tessellation);
-    md << "\n</details>\n\n## Other slicers and models\n\n" << context.external_slicers << "\n\n"
-       << "The shared STEP models (shared/models/*.step) are not in this run: their exact oracle is "
-          "OpenCASCADE's section (tests/daemon/cad_import), which the runner does not link yet.\n";
+    error_list(md, result, Method::tessellation, set_of(all));
+    md << "\n</details>\n";
+    for (Method m : {Method::prusa_slicer, Method::cura_engine}) {
+        if (std::none_of(result.rows.begin(), result.rows.end(), [m](const Row& row) { return row.method == m; })) continue;
+        md << "\n## Topology errors of " << method_name(m) << "\n\n<details><summary>All of them</summary>\n\n";
+        error_list(md, result, m, set_of(all));
+        md << "\n</details>\n";
+    }
     write_file(markdown_path, md.str());
 }
 

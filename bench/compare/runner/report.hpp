@@ -4,17 +4,24 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "bench/compare/lib/comparison_run.hpp"
 
 namespace lamina::compare {
 
 struct RunContext {
-    std::string command;           // as typed
-    std::string date_utc;          // start of the run
-    std::string machine;           // nproc, CPU model, load average at start
-    double total_seconds = 0;      // wall time of the measurements
-    std::string external_slicers;  // what was found of prusa-slicer / CuraEngine
+    std::string command;                    // as typed
+    std::string date_utc;                   // start of the run
+    std::string machine;                    // nproc, CPU model, load average at start
+    int jobs = 1;                           // worker threads
+    double total_seconds = 0;               // wall time of the measurements
+    std::string external_slicers;           // what was found of prusa-slicer / CuraEngine
+    std::string external_settings;          // how they were run
+    std::vector<std::string> example_models;
+    std::vector<std::string> step_models;   // the STEP models in the run
+    std::string step_note;                  // why STEP models are absent, or which files were left out
+    std::vector<std::string> failures;      // models that could not be run
 };
 
 // Writes `markdown_path` and the SVGs into `svg_dir` (created); `svg_link`

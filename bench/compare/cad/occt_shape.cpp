@@ -1,0 +1,280 @@
+// OpenCASCADE's view of a shared STEP model (see occt_shape.hpp).
+#include "bench/compare/cad/occt_shape.hpp"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepAlgoAPI_Section.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GCPnts_QuasiUniformDeflection.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Poly_Triangulation.hxx>
+#include <STEPControl_Reader.hxx>
+#include <ShapeAnalysis_FreeBounds.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_HSequenceOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Wire.hxx>
+#include <gp_Pln.hxx>
+#include <polyclipping/clipper.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace lamina::compare {
+namespace {
+
+using Loop = std::vector<Vec2>;
+constexpr double kScale = 1e6;        // Clipper units per mm
+constexpr double kPlanarSide = 2e-4;  // the closure at a planar height: sections this far below and above
+
+ClipperLib::Path to_path(const Loop& loop) {
+    ClipperLib::Path path;
+    for (Vec2 p : loop)
+        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * kScale)),
+                          static_cast<ClipperLib::cInt>(std::llround(p.y * kScale)));
+    return path;
+}
+
+Ring to_ring(const ClipperLib::Path& path) {
+    Ring ring;
+    for (const ClipperLib::IntPoint& p : path)
+        ring.push_back({static_cast<double>(p.X) / kScale, static_cast<double>(p.Y) / kScale});
+    return ring;
+}
+
+// The points of one edge within `chord`, in the wire's direction.
+std::vector<Vec2> edge_points(const TopoDS_Edge& edge, double chord) {
+    BRepAdaptor_Curve curve(edge);
+    GCPnts_QuasiUniformDeflection points(curve, chord);
+    std::vector<Vec2> run;
+    for (int k = 1; k <= points.NbPoints(); ++k) run.push_back({points.Value(k).X(), points.Value(k).Y()});
+    if (edge.Orientation() == TopAbs_REVERSED) std::reverse(run.begin(), run.end());
+    return run;
+}
+
+// OpenCASCADE's section of one solid at z, as closed polylines.
+std::vector<Loop> section_loops(const TopoDS_Shape& solid, double z, double chord) {
+    BRepAlgoAPI_Section section(solid, gp_Pln(gp_Pnt(0, 0, z), gp::DZ()), Standard_False);
+    section.SetNonDestructive(Standard_True);
+    section.ComputePCurveOn1(Standard_False);
+    section.Approximation(Standard_True);
+    section.Build();
+    std::vector<Loop> loops;
+    if (!section.IsDone()) return loops;
+    Handle(TopTools_HSequenceOfShape) edges = new TopTools_HSequenceOfShape;
+    for (TopExp_Explorer e(section.Shape(), TopAbs_EDGE); e.More(); e.Next()) edges->Append(e.Current());
+    if (edges->IsEmpty()) return loops;
+    Handle(TopTools_HSequenceOfShape) wires;
+    ShapeAnalysis_FreeBounds::ConnectEdgesToWires(edges, 1e-5, Standard_False, wires);
+    if (wires.IsNull()) return loops;
+    for (int i = 1; i <= wires->Length(); ++i) {
+        Loop loop;
+        for (BRepTools_WireExplorer e(TopoDS::Wire(wires->Value(i))); e.More(); e.Next()) {
+            const std::vector<Vec2> run = edge_points(e.Current(), chord);
+            loop.insert(loop.end(), run.begin(), run.end());
+        }
+        if (loop.size() >= 3) loops.push_back(loop);
+    }
+    return loops;
+}
+
+// The material of one solid at z: its loops filled even-odd.
+ClipperLib::Paths solid_material(const TopoDS_Shape& solid, double z, double chord) {
+    ClipperLib::Clipper fill;
+    for (const Loop& l : section_loops(solid, z, chord)) fill.AddPath(to_path(l), ClipperLib::ptSubject, true);
+    ClipperLib::Paths filled;
+    fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
+    return filled;
+}
+
+// The union of the pieces; where two solids touch, their loops coincide and
+// leave slivers between the two discretisations: a closing (grow, shrink)
+// by a few chords heals them without moving any real boundary.
+ClipperLib::Paths united(const ClipperLib::Paths& pieces, double closing_mm) {
+    ClipperLib::Clipper uni;
+    uni.AddPaths(pieces, ClipperLib::ptSubject, true);
+    ClipperLib::Paths all, grown, out;
+    uni.Execute(ClipperLib::ctUnion, all, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    ClipperLib::ClipperOffset grow;
+    grow.AddPaths(all, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
+    grow.Execute(grown, closing_mm * kScale);
+    ClipperLib::ClipperOffset shrink;
+    shrink.AddPaths(grown, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
+    shrink.Execute(out, -closing_mm * kScale);
+    return out;
+}
+
+void collect(const ClipperLib::PolyNode& node, std::vector<Region>& out) {
+    for (const ClipperLib::PolyNode* outer : node.Childs) {
+        Region region;
+        region.outer = to_ring(outer->Contour);
+        for (const ClipperLib::PolyNode* hole : outer->Childs) {
+            region.holes.push_back(to_ring(hole->Contour));
+            collect(*hole, out);
+        }
+        out.push_back(std::move(region));
+    }
+}
+
+std::vector<Region> regions_of(const ClipperLib::Paths& material) {
+    ClipperLib::Clipper c;
+    c.AddPaths(material, ClipperLib::ptSubject, true);
+    ClipperLib::PolyTree tree;
+    c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    std::vector<Region> regions;
+    collect(tree, regions);
+    return regions;
+}
+
+ClipperLib::Paths region_paths(const Region& r) {
+    ClipperLib::Paths paths{to_path(r.outer)};
+    for (const Ring& h : r.holes) paths.push_back(to_path(h));
+    return paths;
+}
+
+bool horizontal_plane(const TopoDS_Face& face, double& z) {
+    BRepAdaptor_Surface surface(face);
+    if (surface.GetType() != GeomAbs_Plane) return false;
+    const gp_Pln plane = surface.Plane();
+    if (std::abs(plane.Axis().Direction().Z()) < 1 - 1e-9) return false;
+    z = plane.Location().Z();
+    return true;
+}
+
+// A planar face's area in the plane: its wires' loops filled even-odd.
+ClipperLib::Paths face_area(const TopoDS_Face& face, double chord) {
+    ClipperLib::Clipper fill;
+    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
+        Loop loop;
+        for (BRepTools_WireExplorer e(TopoDS::Wire(w.Current()), face); e.More(); e.Next()) {
+            const std::vector<Vec2> run = edge_points(e.Current(), chord);
+            loop.insert(loop.end(), run.begin(), run.end());
+        }
+        if (loop.size() >= 3) fill.AddPath(to_path(loop), ClipperLib::ptSubject, true);
+    }
+    ClipperLib::Paths filled;
+    fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
+    return filled;
+}
+
+}  // namespace
+
+struct OcctShape::Impl {
+    TopoDS_Shape shape;
+    std::vector<TopoDS_Shape> solids;  // the shape itself when it has none
+};
+
+OcctShape::OcctShape(const std::string& path) : impl_(std::make_unique<Impl>()) {
+    Message::DefaultMessenger()->ChangePrinters().Clear();
+    std::unique_ptr<XSControl_Reader> reader;
+    if (path.ends_with(".iges") || path.ends_with(".igs") || path.ends_with(".IGES") || path.ends_with(".IGS"))
+        reader = std::make_unique<IGESControl_Reader>();
+    else
+        reader = std::make_unique<STEPControl_Reader>();
+    if (reader->ReadFile(path.c_str()) != IFSelect_RetDone || reader->TransferRoots() == 0)
+        throw std::runtime_error("OpenCASCADE cannot read '" + path + "'");
+    impl_->shape = reader->OneShape();
+    for (TopExp_Explorer e(impl_->shape, TopAbs_SOLID); e.More(); e.Next()) impl_->solids.push_back(e.Current());
+    if (impl_->solids.empty()) impl_->solids.push_back(impl_->shape);
+}
+
+OcctShape::~OcctShape() = default;
+
+Box3 OcctShape::bounds() const {
+    Bnd_Box box;
+    BRepBndLib::AddOptimal(impl_->shape, box, Standard_False, Standard_False);
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    Box3 b;
+    b.min = {x0, y0, z0};
+    b.max = {x1, y1, z1};
+    return b;
+}
+
+int OcctShape::solid_count() const { return static_cast<int>(impl_->solids.size()); }
+
+std::vector<double> OcctShape::horizontal_face_heights() const {
+    std::vector<double> heights;
+    for (TopExp_Explorer e(impl_->shape, TopAbs_FACE); e.More(); e.Next()) {
+        double z = 0;
+        if (horizontal_plane(TopoDS::Face(e.Current()), z)) heights.push_back(z);
+    }
+    std::sort(heights.begin(), heights.end());
+    std::vector<double> distinct;
+    for (double z : heights)
+        if (distinct.empty() || z - distinct.back() > 1e-6) distinct.push_back(z);
+    return distinct;
+}
+
+PolygonSection OcctShape::section(double z, double chord) const {
+    std::vector<TopoDS_Face> faces_in_plane;
+    for (TopExp_Explorer e(impl_->shape, TopAbs_FACE); e.More(); e.Next()) {
+        double fz = 0;
+        if (horizontal_plane(TopoDS::Face(e.Current()), fz) && std::abs(fz - z) <= 1e-6)
+            faces_in_plane.push_back(TopoDS::Face(e.Current()));
+    }
+    ClipperLib::Paths pieces;
+    const std::vector<double> planes = faces_in_plane.empty() ? std::vector<double>{z}
+                                                              : std::vector<double>{z - kPlanarSide, z + kPlanarSide};
+    for (double at : planes)
+        for (const TopoDS_Shape& solid : impl_->solids) {
+            const ClipperLib::Paths material = solid_material(solid, at, chord);
+            pieces.insert(pieces.end(), material.begin(), material.end());
+        }
+    PolygonSection out;
+    out.z = z;
+    out.regions = regions_of(united(pieces, 5 * chord + (faces_in_plane.empty() ? 0 : kPlanarSide)));
+    if (faces_in_plane.empty()) return out;
+    ClipperLib::Paths in_plane;
+    for (const TopoDS_Face& f : faces_in_plane) {
+        const ClipperLib::Paths a = face_area(f, chord);
+        in_plane.insert(in_plane.end(), a.begin(), a.end());
+    }
+    for (Region& r : out.regions) {
+        ClipperLib::Clipper common;
+        common.AddPaths(region_paths(r), ClipperLib::ptSubject, true);
+        common.AddPaths(in_plane, ClipperLib::ptClip, true);
+        ClipperLib::Paths overlap;
+        common.Execute(ClipperLib::ctIntersection, overlap, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+        double area = 0;
+        for (const auto& p : overlap) area += std::abs(ClipperLib::Area(p));
+        r.planar = area / (kScale * kScale) > 1e-6;
+    }
+    return out;
+}
+
+std::vector<Triangle> OcctShape::mesh(double chord) const {
+    BRepTools::Clean(impl_->shape);
+    BRepMesh_IncrementalMesh mesher(impl_->shape, chord, Standard_False, 0.5, Standard_False);
+    std::vector<Triangle> triangles;
+    for (TopExp_Explorer e(impl_->shape, TopAbs_FACE); e.More(); e.Next()) {
+        const TopoDS_Face& face = TopoDS::Face(e.Current());
+        TopLoc_Location location;
+        const Handle(Poly_Triangulation) t = BRep_Tool::Triangulation(face, location);
+        if (t.IsNull()) continue;
+        const gp_Trsf move = location.Transformation();
+        auto node = [&](int i) {
+            const gp_Pnt p = t->Node(i).Transformed(move);
+            return Vec3{p.X(), p.Y(), p.Z()};
+        };
+        const bool reversed = face.Orientation() == TopAbs_REVERSED;
+        for (int k = 1; k <= t->NbTriangles(); ++k) {
+            int a = 0, b = 0, c = 0;
+            t->Triangle(k).Get(a, b, c);
+            if (reversed) std::swap(b, c);
+            triangles.push_back({node(a), node(b), node(c)});
+        }
+    }
+    return triangles;
+}
+
+}  // namespace lamina::compare

@@ -1,0 +1,140 @@
+// Scoring against a polygon section (see polygon_score.hpp).
+#include "bench/compare/lib/polygon_score.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "tests/core/slice/support/section_metrics.hpp"
+
+namespace lamina::compare {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string fmt(double v) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return b;
+}
+
+double ring_length(const Ring& ring) {
+    double length = 0;
+    for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
+    return length;
+}
+
+// Points along the ring's edges at most `spacing` apart.
+std::vector<Vec2> densified(const Ring& ring, double spacing) {
+    std::vector<Vec2> out;
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+        const Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
+        const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(distance(a, b) / spacing)));
+        for (std::size_t s = 0; s < n; ++s) out.push_back(a + (b - a) * (static_cast<double>(s) / static_cast<double>(n)));
+    }
+    return out;
+}
+
+double one_way(const std::vector<const Ring*>& from, const testing::PolylineDistance& to, double spacing) {
+    double worst = 0;
+    for (const Ring* ring : from)
+        for (Vec2 p : densified(*ring, spacing)) worst = std::max(worst, to.distance(p));
+    return worst;
+}
+
+// How far the vertices of `ring` get from the exact outer ring (coarse: for pairing).
+double farthest_vertex(const Ring& ring, const testing::PolylineDistance& exact_outer) {
+    double worst = 0;
+    const std::size_t step = std::max<std::size_t>(1, ring.size() / 64);
+    for (std::size_t k = 0; k < ring.size(); k += step) worst = std::max(worst, exact_outer.distance(ring[k]));
+    return worst;
+}
+
+void pair_regions(const Layer& layer, const PolygonSection& exact, double tolerance, std::vector<std::string>& out) {
+    const double cell = std::max(tolerance, 0.05);
+    std::vector<testing::PolylineDistance> outers;
+    for (const Region& r : exact.regions) {
+        outers.emplace_back(cell);
+        outers.back().add(r.outer, true);
+    }
+    // A region belongs to the exact region whose outline its own follows;
+    // farther than this from every exact outline, it is spurious.
+    const double reach = 4 * tolerance + 0.1;
+    std::vector<std::vector<std::size_t>> assigned(exact.regions.size());
+    for (std::size_t i = 0; i < layer.regions.size(); ++i) {
+        double best = kInf;
+        std::size_t best_j = 0;
+        for (std::size_t j = 0; j < outers.size(); ++j) {
+            const double d = farthest_vertex(layer.regions[i].outer, outers[j]);
+            if (d < best) best = d, best_j = j;
+        }
+        if (best > reach) {
+            out.push_back("spurious region " + std::to_string(i) + " (area " + fmt(testing::region_area(layer.regions[i])) +
+                          "): no exact region has this outline");
+            continue;
+        }
+        assigned[best_j].push_back(i);
+    }
+    for (std::size_t j = 0; j < exact.regions.size(); ++j) {
+        const Region& want = exact.regions[j];
+        const std::string what = "region of area " + fmt(testing::region_area(want));
+        if (assigned[j].empty()) {
+            out.push_back("missing " + what + ": no output region follows it");
+            continue;
+        }
+        if (assigned[j].size() > 1) {
+            out.push_back(what + " came out as " + std::to_string(assigned[j].size()) + " regions");
+            continue;
+        }
+        const Region& got = layer.regions[assigned[j].front()];
+        if (got.holes.size() != want.holes.size())
+            out.push_back(what + ": expected " + std::to_string(want.holes.size()) + " hole(s), got " +
+                          std::to_string(got.holes.size()));
+        if (got.planar != want.planar)
+            out.push_back(what + ": planar flag expected " + (want.planar ? "true" : "false") + ", got " +
+                          (got.planar ? "true" : "false"));
+    }
+}
+
+std::vector<const Ring*> rings_of(const std::vector<Region>& regions) {
+    std::vector<const Ring*> rings;
+    for (const Region& r : regions) {
+        rings.push_back(&r.outer);
+        for (const Ring& h : r.holes) rings.push_back(&h);
+    }
+    return rings;
+}
+
+}  // namespace
+
+double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const Ring*>& b, double spacing) {
+    if (a.empty() && b.empty()) return 0;
+    if (a.empty() || b.empty()) return -1;
+    // At most about 200,000 samples a side: the spacing grows on long outlines.
+    double length = 0;
+    for (const Ring* r : a) length += ring_length(*r);
+    for (const Ring* r : b) length += ring_length(*r);
+    spacing = std::max(spacing, length / 200000);
+    testing::PolylineDistance to_a(std::max(spacing * 8, 1e-4)), to_b(std::max(spacing * 8, 1e-4));
+    for (const Ring* r : a) to_a.add(*r, true);
+    for (const Ring* r : b) to_b.add(*r, true);
+    return std::max(one_way(a, to_b, spacing), one_way(b, to_a, spacing));
+}
+
+LayerScore score_against_polygons(const Layer& layer, const PolygonSection& exact, double tolerance) {
+    LayerScore score;
+    if (layer.regions.size() != exact.regions.size())
+        score.topology_errors.push_back("expected " + std::to_string(exact.regions.size()) + " region(s), got " +
+                                        std::to_string(layer.regions.size()));
+    pair_regions(layer, exact, tolerance, score.topology_errors);
+    double area = 0;
+    for (const Region& r : layer.regions) area += testing::region_area(r);
+    for (const Region& r : exact.regions) score.exact_area += testing::region_area(r);
+    score.area_error = std::abs(area - score.exact_area);
+    score.hausdorff = ring_hausdorff(rings_of(layer.regions), rings_of(exact.regions), tolerance / 10);
+    return score;
+}
+
+}  // namespace lamina::compare

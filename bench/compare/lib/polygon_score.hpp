@@ -1,0 +1,30 @@
+// Scoring a layer against an exact section given as polygons rather than as
+// analytic curves: the shared STEP models, whose exact answer is
+// OpenCASCADE's plane section (discretised far below the tolerance), and the
+// layers of other slicers. Topology errors are a wrong number of regions, a
+// region split in two or merged, a missing or spurious region, a wrong number
+// of holes in a region and a wrong planar flag; touch features are not scored
+// (a polygon section has none). The Hausdorff error is the symmetric distance
+// between the output rings and the exact rings, both sampled finely. Pure
+// computation.
+#pragma once
+
+#include <vector>
+
+#include "bench/compare/lib/layer_score.hpp"
+#include "core/slice/layer.hpp"
+
+namespace lamina::compare {
+
+struct PolygonSection {
+    double z = 0;
+    std::vector<Region> regions;  // outer counter-clockwise, holes clockwise
+};
+
+LayerScore score_against_polygons(const Layer& layer, const PolygonSection& exact, double tolerance);
+
+// The symmetric Hausdorff distance between two sets of closed rings, each
+// sampled every `spacing` along its edges; −1 when exactly one set is empty.
+double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const Ring*>& b, double spacing);
+
+}  // namespace lamina::compare
