@@ -35,6 +35,7 @@ namespace {
 using Loop = std::vector<Vec2>;
 constexpr double kScale = 1e6;        // Clipper units per mm
 constexpr double kPlanarSide = 2e-4;  // the closure at a planar height: sections this far below and above
+constexpr double kTouchArtifact = 0.01;  // mm²: see OcctShape::section
 
 ClipperLib::Path to_path(const Loop& loop) {
     ClipperLib::Path path;
@@ -239,6 +240,7 @@ PolygonSection OcctShape::section(double z, double chord) const {
         const ClipperLib::Paths a = face_area(f, chord);
         in_plane.insert(in_plane.end(), a.begin(), a.end());
     }
+    std::vector<Region> kept;
     for (Region& r : out.regions) {
         ClipperLib::Clipper common;
         common.AddPaths(region_paths(r), ClipperLib::ptSubject, true);
@@ -248,7 +250,14 @@ PolygonSection OcctShape::section(double z, double chord) const {
         double area = 0;
         for (const auto& p : overlap) area += std::abs(ClipperLib::Area(p));
         r.planar = area / (kScale * kScale) > 1e-6;
+        // A small piece without a planar face is where a curved face touches
+        // the plane at a point (a pole): the sections beside the plane give it
+        // an area of order kPlanarSide · radius; in the plane it has none.
+        std::erase_if(r.holes, [](const Ring& h) { return std::abs(ClipperLib::Area(to_path(h))) < kTouchArtifact * kScale * kScale; });
+        if (r.planar || std::abs(ClipperLib::Area(to_path(r.outer))) >= kTouchArtifact * kScale * kScale)
+            kept.push_back(std::move(r));
     }
+    out.regions = std::move(kept);
     return out;
 }
 
@@ -262,9 +271,12 @@ std::vector<Triangle> OcctShape::mesh(double chord) const {
         const Handle(Poly_Triangulation) t = BRep_Tool::Triangulation(face, location);
         if (t.IsNull()) continue;
         const gp_Trsf move = location.Transformation();
+        // Snapped to a 1 nm grid, so that the nodes two faces share on an
+        // edge, evaluated once per face, weld into one vertex.
+        auto snap = [](double v) { return std::round(v * 1e6) / 1e6; };
         auto node = [&](int i) {
             const gp_Pnt p = t->Node(i).Transformed(move);
-            return Vec3{p.X(), p.Y(), p.Z()};
+            return Vec3{snap(p.X()), snap(p.Y()), snap(p.Z())};
         };
         const bool reversed = face.Orientation() == TopAbs_REVERSED;
         for (int k = 1; k <= t->NbTriangles(); ++k) {

@@ -7,6 +7,8 @@
 #include <limits>
 #include <string>
 
+#include <polyclipping/clipper.hpp>
+
 #include "tests/core/slice/support/section_metrics.hpp"
 
 namespace lamina::compare {
@@ -52,6 +54,22 @@ double farthest_vertex(const Ring& ring, const testing::PolylineDistance& exact_
     return worst;
 }
 
+// Whether every point of the polygon is within tolerance/2 of its outline:
+// thinner than the manufacturing resolution, it may be dropped (as the
+// analytic oracle lets a slicer drop regions and holes thinner than τ).
+bool thinner_than(const Ring& ring, double tolerance) {
+    ClipperLib::Path path;
+    for (Vec2 p : ring)
+        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * 1e6)),
+                          static_cast<ClipperLib::cInt>(std::llround(p.y * 1e6)));
+    if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
+    ClipperLib::ClipperOffset shrink;
+    shrink.AddPath(path, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
+    ClipperLib::Paths inner;
+    shrink.Execute(inner, -tolerance / 2 * 1e6);
+    return inner.empty();
+}
+
 void pair_regions(const Layer& layer, const PolygonSection& exact, double tolerance, std::vector<std::string>& out) {
     const double cell = std::max(tolerance, 0.05);
     std::vector<testing::PolylineDistance> outers;
@@ -81,7 +99,7 @@ void pair_regions(const Layer& layer, const PolygonSection& exact, double tolera
         const Region& want = exact.regions[j];
         const std::string what = "region of area " + fmt(testing::region_area(want));
         if (assigned[j].empty()) {
-            out.push_back("missing " + what + ": no output region follows it");
+            if (!thinner_than(want.outer, tolerance)) out.push_back("missing " + what + ": no output region follows it");
             continue;
         }
         if (assigned[j].size() > 1) {
@@ -89,8 +107,12 @@ void pair_regions(const Layer& layer, const PolygonSection& exact, double tolera
             continue;
         }
         const Region& got = layer.regions[assigned[j].front()];
-        if (got.holes.size() != want.holes.size())
-            out.push_back(what + ": expected " + std::to_string(want.holes.size()) + " hole(s), got " +
+        std::size_t thin = 0;
+        for (const Ring& h : want.holes) thin += thinner_than(h, tolerance) ? 1 : 0;
+        const std::size_t required = want.holes.size() - thin;
+        if (got.holes.size() < required || got.holes.size() > want.holes.size())
+            out.push_back(what + ": expected " + std::to_string(required) +
+                          (thin > 0 ? " to " + std::to_string(want.holes.size()) : std::string()) + " hole(s), got " +
                           std::to_string(got.holes.size()));
         if (got.planar != want.planar)
             out.push_back(what + ": planar flag expected " + (want.planar ? "true" : "false") + ", got " +
@@ -125,7 +147,9 @@ double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const
 
 LayerScore score_against_polygons(const Layer& layer, const PolygonSection& exact, double tolerance) {
     LayerScore score;
-    if (layer.regions.size() != exact.regions.size())
+    std::size_t thin = 0;
+    for (const Region& r : exact.regions) thin += thinner_than(r.outer, tolerance) ? 1 : 0;
+    if (layer.regions.size() + thin < exact.regions.size() || layer.regions.size() > exact.regions.size())
         score.topology_errors.push_back("expected " + std::to_string(exact.regions.size()) + " region(s), got " +
                                         std::to_string(layer.regions.size()));
     pair_regions(layer, exact, tolerance, score.topology_errors);

@@ -4,7 +4,9 @@
 // layers of other slicers. Topology errors are a wrong number of regions, a
 // region split in two or merged, a missing or spurious region, a wrong number
 // of holes in a region and a wrong planar flag; touch features are not scored
-// (a polygon section has none). The Hausdorff error is the symmetric distance
+// (a polygon section has none). As in the analytic oracle, an exact region or
+// hole thinner than the tolerance (every point of it within tolerance/2 of
+// its outline) may be missing from the layer. The Hausdorff error is the symmetric distance
 // between the output rings and the exact rings, both sampled finely. Pure
 // computation.
 #pragma once

@@ -47,6 +47,14 @@ TEST(ScoreAgainstPolygons, AMissingHoleIsATopologyError) {
     EXPECT_NEAR(s.hausdorff, 4, 1e-9);  // the hole's corner (4, 4) to the nearest outer edge
 }
 
+TEST(ScoreAgainstPolygons, AHoleThinnerThanTheToleranceMayBeMissing) {
+    PolygonSection exact = plate_with_hole();
+    exact.regions[0].holes.push_back(square(1, 1, 3, 1.01, true));  // 0.01 wide
+    const Layer without = layer_of(plate_with_hole().regions);
+    EXPECT_TRUE(score_against_polygons(without, exact, 0.02).topology_errors.empty());
+    EXPECT_EQ(score_against_polygons(without, exact, 0.005).topology_errors.size(), 1u);
+}
+
 TEST(ScoreAgainstPolygons, ASplitRegionAndASpuriousRegionAreNamed) {
     PolygonSection exact;
     exact.regions.push_back({square(0, 0, 10, 2), {}, false});
