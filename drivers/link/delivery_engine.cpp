@@ -15,6 +15,7 @@ namespace lamina::link {
 
 namespace {
 constexpr int kQuietProbes = 3;
+constexpr int kBelievedAfterRepeats = 3;  // the same implausible request this often in a row
 
 FlowLimits effective_limits(const EngineOptions& options) {
     FlowLimits limits = options.flow;
@@ -63,11 +64,14 @@ void DeliveryEngine::start(LineSource& source, TimePoint now, bool renumber) {
     source_ = &source;
     job_acknowledged_ = 0;
     credit_uncertain_ = false;
-    confirmation_sent_ = false;
+    barrier_n_.reset();
+    barrier_proven_ = false;
     renumbered_from_.reset();
+    garbled_since_renumber_ = false;
     pending_.reset();
     if (renumber) {
         renumbered_from_ = next_n_;
+        counted_through_ = -1;
         next_n_ = 0;
         highest_sent_ = -1;
         last_acknowledged_n_ = -1;
@@ -109,13 +113,13 @@ void DeliveryEngine::reset_link() {
     replayed_n_.reset();
     coalesce_budget_ = 0;
     same_n_replays_ = 0;
-    oks_to_swallow_ = 0;
+    expecting_resend_ok_ = AfterError::none;
     resend_ok_wait_until_.reset();
     deadline_.reset();
     quiet_probe_at_.reset();
     failed_probes_ = 0;
-    error_last_line_.reset();
     implausible_request_.reset();
+    implausible_repeats_ = 0;
 }
 
 // ---- sending --------------------------------------------------------------
@@ -134,6 +138,8 @@ void DeliveryEngine::pump(TimePoint now) {
             continue;
         }
         if (state_ != StreamState::streaming) break;
+        // The renumbering goes alone until the printer has accepted it.
+        if (renumbered_from_ && highest_sent_ >= 0) break;
         if (!pending_) {
             pending_ = source_->next();
             pending_tag_ = job;
@@ -160,25 +166,36 @@ void DeliveryEngine::pump(TimePoint now) {
 }
 
 void DeliveryEngine::send_framed(long long n, const std::string& framed, bool replay, TimePoint now) {
+    if (n == 0 && renumbered_from_) garbled_since_renumber_ = false;  // its next ok will tell
     events_.write(framed + "\n");
     window_.on_sent(n, framed.size() + 1);
     if (window_.lines_in_flight() == 1) restart_deadline(now);
     if (events_.line_sent) events_.line_sent(n, replay);
 }
 
-void DeliveryEngine::send_probe(TimePoint now, bool counted) {
+void DeliveryEngine::send_probe(TimePoint now, bool counted, const char* why) {
     credit_uncertain_ = true;
     const long long n = next_n_++;
     const std::string framed = encode_line(n, "M105");
     history_.record(n, framed, probe);
     highest_sent_ = n;
     if (events_.log) {
-        events_.log("probe N" + std::to_string(n) + (counted ? " (deadline missed, probe " +
-                                                                   std::to_string(failed_probes_) + ")"
-                                                             : " (no acknowledgement for a while)"));
+        events_.log("probe N" + std::to_string(n) +
+                    (counted ? " (deadline missed, probe " + std::to_string(failed_probes_) + ")"
+                             : std::string(" (") + why + ")"));
     }
     send_framed(n, framed, false, now);
     if (counted) deadline_ = now + options_.deadlines.ordinary;
+}
+
+void DeliveryEngine::send_barrier(TimePoint now) {
+    const long long n = next_n_++;
+    const std::string framed = encode_line(n, "M114");
+    history_.record(n, framed, barrier);
+    highest_sent_ = n;
+    if (!barrier_n_) barrier_n_ = n;
+    if (events_.log) events_.log("barrier N" + std::to_string(n) + " (M114: every line accepted?)");
+    send_framed(n, framed, false, now);
 }
 
 void DeliveryEngine::emergency_stop() {
@@ -197,11 +214,11 @@ void DeliveryEngine::emergency_stop() {
 void DeliveryEngine::finish_if_drained(TimePoint now) {
     if (state_ == StreamState::draining && window_.lines_in_flight() == 0 && !replay_cursor_ &&
         !resend_ok_wait_until_) {
-        if (credit_uncertain_ && !confirmation_sent_) {
-            // Some ok may have been credited to the wrong line: the answer to
-            // one more M105 proves the printer has processed everything.
-            confirmation_sent_ = true;
-            send_probe(now, false);
+        if (credit_uncertain_ && !barrier_proven_) {
+            // Some ok may have been credited to the wrong line (a stale probe
+            // answer, a garbled error's ok): the printer must prove it. A
+            // barrier that left the window unanswered is replaced.
+            send_barrier(now);
             return;
         }
         deadline_.reset();
@@ -212,7 +229,7 @@ void DeliveryEngine::finish_if_drained(TimePoint now) {
 
 // ---- acknowledgements -----------------------------------------------------
 
-void DeliveryEngine::acknowledged(long long n, TimePoint /*now*/) {
+void DeliveryEngine::acknowledged(long long n, TimePoint now) {
     last_acknowledged_n_ = n;
     failed_probes_ = 0;
     if (replayed_n_ && n >= *replayed_n_) {  // the replay got through: stale requests are over
@@ -220,7 +237,17 @@ void DeliveryEngine::acknowledged(long long n, TimePoint /*now*/) {
         coalesce_budget_ = 0;
         same_n_replays_ = 0;
     }
-    if (history_.contains(n) && history_.tag(n) == job) {
+    if (renumbered_from_ && n >= 0) {
+        // The M110's own ok proves it only if no garbled line (perhaps its
+        // error and resend request) came before it; else a probe decides.
+        if (n > 0 || !garbled_since_renumber_) {
+            renumbered_from_.reset();
+        } else if (!probe_in_flight() && !(replay_cursor_ && *replay_cursor_ <= highest_sent_)) {
+            send_probe(now, false, "is the renumbering through?");
+        }
+    }
+    if (n > counted_through_ && history_.contains(n) && history_.tag(n) == job) {
+        counted_through_ = n;
         ++job_acknowledged_;
         if (events_.acknowledged) events_.acknowledged(n, job_acknowledged_);
     }
@@ -290,13 +317,13 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
     const Reply reply = parse_reply(line);
     if (events_.reply) events_.reply(reply, line);
     const bool resend = std::holds_alternative<ResendReply>(reply);
+    const AfterError after = expecting_resend_ok_;
     std::visit(Overloaded{
                    [&](const OkReply& ok) { handle_ok(ok, now); },
                    [&](const ResendReply& r) { handle_resend(r.line, now); },
                    [&](const CommErrorReply& error) {
                        last_error_was_line_number_ =
                            error.message.find("Line Number is not") != std::string::npos;
-                       error_last_line_ = error.last_line;
                    },
                    [&](const BusyReply&) {
                        failed_probes_ = 0;
@@ -304,7 +331,7 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
                    },
                    [&](const WaitReply&) {
                        if (active() && window_.lines_in_flight() > 0 && !probe_in_flight()) {
-                           send_probe(now, false);
+                           send_probe(now, false, "wait with lines in flight");
                        }
                    },
                    [&](const StartReply&) {
@@ -313,11 +340,28 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
                        if (events_.printer_reset) events_.printer_reset();
                    },
                    [&](const TemperatureReply& t) { handle_temperatures(t.temperatures, now); },
+                   [&](const PositionReply&) {
+                       if (barrier_n_ && active()) barrier_proven_ = true;  // an M114 after every line
+                   },
                    [&](const FatalReply& f) { fail("printer halted: " + f.message); },
+                   [&](const OtherReply&) { on_garbled(line, now); },
                    [&](const auto&) {},
                },
                reply);
     if (!resend && !std::holds_alternative<OkReply>(reply)) last_reply_was_resend_ = false;
+    // What the next `ok` means (see take_resend_ok): Marlin's error, resend
+    // and ok come as one group; a garbled line after the resend line was
+    // most likely its ok.
+    if (resend) {
+        expecting_resend_ok_ = AfterError::resend_line;
+    } else if (std::holds_alternative<CommErrorReply>(reply)) {
+        expecting_resend_ok_ = AfterError::error_line;
+    } else if (!std::holds_alternative<OtherReply>(reply) || after == AfterError::resend_line) {
+        expecting_resend_ok_ = AfterError::none;
+    }
+    if (resend_ok_wait_until_ && !resend) {
+        resend_ok_wait_until_.reset();  // the line after the resend came, ok or not: replay now
+    }
     pump(now);
 }
 
@@ -343,14 +387,10 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
     if (ok.temperatures) {
         if (const auto m105 = newest_in_flight_m105()) {  // an M105's answer: all before it got through
             acknowledge_through(*m105, now);
-            oks_to_swallow_ = 0;  // replies come in order: any resend ok still awaited was lost
             return;
         }
     }
-    if (oks_to_swallow_ > 0 || resend_ok_wait_until_) {
-        take_resend_ok(now);
-        return;
-    }
+    if (take_resend_ok(now)) return;
     if (ok.line && !in_flight.empty() && *ok.line < in_flight.front().n) return;  // repeated news
     if (!in_flight.empty() && history_.contains(in_flight.front().n) && history_.tag(in_flight.front().n) == probe) {
         // A probe is answered with `ok T:…`; a bare ok now is a late one for
@@ -362,18 +402,23 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
     acknowledge_oldest(now);
 }
 
-void DeliveryEngine::take_resend_ok(TimePoint now) {
-    resends_without_ok_ = 0;
-    if (resend_ok_wait_until_) {
-        if (ok_after_resend_ == OkAfterResend::detect) {
+// An `ok` right after an error or resend line belongs to the resend (unless
+// the firmware is known to send none): true if it was taken as that.
+bool DeliveryEngine::take_resend_ok(TimePoint now) {
+    if (expecting_resend_ok_ == AfterError::none || ok_after_resend_ == OkAfterResend::no) return false;
+    if (ok_after_resend_ == OkAfterResend::detect) {
+        if (!resend_ok_wait_until_ && expecting_resend_ok_ == AfterError::resend_line) {
+            return false;  // the hold ran out: this is the replayed line's ok
+        }
+        if (expecting_resend_ok_ == AfterError::resend_line) {
             ok_after_resend_ = OkAfterResend::yes;
             if (events_.log) events_.log("firmware sends ok after resend");
         }
-        resend_ok_wait_until_.reset();
-        pump(now);
-        return;
     }
-    --oks_to_swallow_;
+    resends_without_ok_ = 0;
+    resend_ok_wait_until_.reset();
+    pump(now);
+    return true;
 }
 
 void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
@@ -393,7 +438,7 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
         n = 0;
     }
     if (!plausible_request(n, requested)) return;
-    if (!history_.contains(n) && n != highest_sent_ + 1) {
+    if (!replayable(n)) {
         const std::string held = history_.size() == 0 ? std::string("nothing")
                                                       : std::to_string(history_.oldest()) + ".." +
                                                             std::to_string(history_.newest());
@@ -407,7 +452,6 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     if (replayed_n_ == n && back_to_back) return;
     if (replayed_n_ == n && coalesce_budget_ > 0 && after_line_number_error) {
         --coalesce_budget_;
-        if (ok_after_resend_ == OkAfterResend::yes) ++oks_to_swallow_;
         return;
     }
     same_n_replays_ = (replayed_n_ == n) ? same_n_replays_ + 1 : 1;
@@ -416,6 +460,7 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
         return;
     }
     // Everything below n got through; everything from n on is sent again.
+    if (n - 1 < last_acknowledged_n_) last_acknowledged_n_ = n - 1;  // an ok was credited wrongly
     coalesce_budget_ = 0;
     while (!window_.in_flight().empty() && window_.in_flight().front().n < n) {
         acknowledged(*window_.acknowledge_oldest(), now);
@@ -427,44 +472,62 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     ++replays_;
     if (events_.resend) events_.resend(n);
     if (n <= highest_sent_) replay_cursor_ = n;
-    switch (ok_after_resend_) {
-        case OkAfterResend::yes: ++oks_to_swallow_; break;
-        case OkAfterResend::detect: resend_ok_wait_until_ = now + options_.ok_after_resend_wait; break;
-        case OkAfterResend::no: break;
-    }
+    if (ok_after_resend_ == OkAfterResend::detect) resend_ok_wait_until_ = now + options_.ok_after_resend_wait;
     restart_deadline(now);
 }
 
-// Replies carry no checksum, so noise can change a requested number. The
-// printer accepted every acknowledged line, so a request for last
-// acknowledged + 1 … last sent + 1 is taken at its word. Anything else (a
-// line already acknowledged, or one the history cannot answer) is believed
-// only when the error line before it agrees or the same request comes twice
-// in a row; otherwise it is taken for noise and ignored (a quiet probe makes
-// the printer ask again). A line beyond last sent + 1 was never sent: an error
-// line that seems to agree is no evidence (noise can hit both the same way),
-// so only the same request three times in a row is believed — and then fails
-// the stream as outside the history.
+// Replies carry no checksum, so noise can change a requested number (a
+// flipped bit turns a digit into another: "Resend: 1966" reads 5966 or 966).
+// Acting on a wrong number inside the range below is harmless — Marlin
+// refuses any line but last+1 and asks again for the right one — so a
+// request from a little below the last acknowledged line (an ok may have
+// been credited wrongly) up to the next unsent line is taken at its word.
+// Anything else cannot come from a printer that works: it is noise unless
+// the same number comes three times in a row (noise does not repeat itself),
+// and only then does it fail the stream as outside the history. An error
+// line that seems to agree is no evidence: noise can hit both the same way.
 bool DeliveryEngine::plausible_request(long long n, long long requested) {
-    if (n > highest_sent_ + 1) {
-        error_last_line_.reset();
-        unsent_request_repeats_ = implausible_request_ == requested ? unsent_request_repeats_ + 1 : 1;
-        implausible_request_ = requested;
-        if (unsent_request_repeats_ >= 3) return true;
-        if (events_.log) events_.log("resend request for unsent line " + std::to_string(requested) + " ignored");
-        return false;
-    }
-    const bool expected = n >= last_acknowledged_n_ + 1 && n <= highest_sent_ + 1;
-    const bool corroborated = error_last_line_ && *error_last_line_ + 1 == requested;
-    const bool repeated = implausible_request_ == requested;
-    error_last_line_.reset();
-    if (expected || corroborated || repeated) {
+    const long long slack = window_.limits().max_lines + kQuietProbes + 2;
+    const long long lowest = std::max(1LL, last_acknowledged_n_ + 1 - slack);
+    const bool renumbering = n != requested;  // the old counter: the M110 was lost
+    if (renumbering || (n >= lowest && n <= highest_sent_ + 1)) {
         implausible_request_.reset();
+        implausible_repeats_ = 0;
         return true;
     }
+    implausible_repeats_ = implausible_request_ == requested ? implausible_repeats_ + 1 : 1;
     implausible_request_ = requested;
-    if (events_.log) events_.log("implausible resend request for " + std::to_string(requested) + " ignored");
+    if (implausible_repeats_ >= kBelievedAfterRepeats) return true;
+    if (events_.log) {
+        events_.log("implausible resend request for " + std::to_string(requested) + " ignored (expected " +
+                    std::to_string(lowest) + ".." + std::to_string(highest_sent_ + 1) + ")");
+    }
     return false;
+}
+
+// Whether a resend from n can be answered exactly. Line 0 (the M110 that
+// renumbered the stream) is replayed only while the renumbering is unproven:
+// replayed later it would reset the printer's counter and lines would run twice.
+bool DeliveryEngine::replayable(long long n) const {
+    if (n == highest_sent_ + 1) return true;
+    if (!history_.contains(n)) return false;
+    return n != 0 || renumbered_from_.has_value() || history_.tag(0) != control;
+}
+
+// A line no classifier recognises while lines are in flight is most likely a
+// garbled `ok`, `Resend:` or error: the credit count is in doubt, and a probe
+// now (rather than after the quiet time) makes the printer say where it is.
+void DeliveryEngine::on_garbled(std::string_view line, TimePoint now) {
+    if (!active() || window_.lines_in_flight() == 0) return;
+    if (line.starts_with("echo:") || line.starts_with("//")) return;  // chatter, not a reply
+    credit_uncertain_ = true;
+    if (renumbered_from_) garbled_since_renumber_ = true;
+    // The probe may exceed the line window (a lost ok leaves it looking
+    // full), never the printer's receive buffer.
+    constexpr std::size_t probe_bytes = 16;
+    if (!probe_in_flight() && window_.bytes_in_flight() + probe_bytes <= window_.limits().max_bytes) {
+        send_probe(now, false, "garbled reply");
+    }
 }
 
 // ---- time -----------------------------------------------------------------
@@ -472,6 +535,7 @@ bool DeliveryEngine::plausible_request(long long n, long long requested) {
 void DeliveryEngine::on_tick(TimePoint now) {
     if (resend_ok_wait_until_ && now >= *resend_ok_wait_until_) {
         resend_ok_wait_until_.reset();
+        expecting_resend_ok_ = AfterError::none;  // nothing came: the next ok is the replay's
         if (ok_after_resend_ == OkAfterResend::detect && ++resends_without_ok_ >= 3) {
             ok_after_resend_ = OkAfterResend::no;
             if (events_.log) events_.log("firmware sends no ok after resend");
@@ -485,7 +549,7 @@ void DeliveryEngine::on_tick(TimePoint now) {
         coalesce_budget_ = 0;  // silence: no stale request is on its way any more
         if (quiet_probes_ < kQuietProbes) {
             ++quiet_probes_;
-            send_probe(now, false);
+            send_probe(now, false, "no acknowledgement for a while");
             quiet_probe_at_ = now + options_.quiet_probe_after * (1 << quiet_probes_);
         }
     }

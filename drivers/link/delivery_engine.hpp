@@ -46,8 +46,11 @@ struct EngineOptions {
     int max_failed_probes = 3;         // then "printer unresponsive"
     int resend_loop_limit = 10;        // the same N this many times: "resend loop at line N"
     OkAfterResend ok_after_resend = OkAfterResend::detect;
-    // While detecting: how long to wait for the `ok` after a resend. One `ok`
-    // in that time settles "yes"; three resends without one settle "no".
+    // While detecting: how long to hold the replay for the `ok` after a
+    // resend. Marlin writes it right after the `Resend:` line, so one `ok` as
+    // the very next line settles "yes" however late it comes; three resends
+    // whose hold ran out with no line at all settle "no". PrinterLink settles
+    // "yes" at once for Marlin and Prusa firmware (M115).
     Duration ok_after_resend_wait = std::chrono::milliseconds(100);
     // Lines in flight and no acknowledgement for this long (a lost `ok`, a
     // lost resend request): one numbered M105 probe, harmless if the printer
@@ -104,6 +107,8 @@ public:
     // The stream fails with `reason` (device gone, user abort …).
     void fail(const std::string& reason);
     void clear_failure();
+    // The firmware's dialect became known (from M115): no detection needed.
+    void set_ok_after_resend(OkAfterResend dialect) { ok_after_resend_ = dialect; }
     // Forget everything in flight (after a reconnect); keeps the line counter.
     void reset_link();
 
@@ -116,25 +121,27 @@ public:
     const FlowWindow& window() const { return window_; }
 
 private:
-    enum Tag { control = 0, job = 1, probe = 2 };
+    enum Tag { control = 0, job = 1, probe = 2, barrier = 3 };
 
     void transition(StreamEvent event);
     bool active() const;
     void send_new(const std::string& text, Tag tag, TimePoint now);
     void send_framed(long long n, const std::string& framed, bool replay, TimePoint now);
-    void send_probe(TimePoint now, bool counted);
+    void send_probe(TimePoint now, bool counted, const char* why = "");
+    void send_barrier(TimePoint now);
+    void on_garbled(std::string_view line, TimePoint now);
     void acknowledge_oldest(TimePoint now);
     void acknowledge_through(long long n, TimePoint now);
     void acknowledged(long long n, TimePoint now);
     void restart_deadline(TimePoint now);
     bool plausible_request(long long n, long long requested);
+    bool replayable(long long n) const;
     void finish_if_drained(TimePoint now);
 
     void handle_ok(const OkReply& ok, TimePoint now);
     void handle_resend(long long n, TimePoint now);
     void handle_temperatures(const Temperatures& temperatures, TimePoint now);
-    void take_resend_ok(TimePoint now);
-    void stop_resend_wait();
+    bool take_resend_ok(TimePoint now);
     std::optional<long long> newest_in_flight_m105() const;
     bool probe_in_flight() const;
     std::string body_of(long long n) const;
@@ -167,21 +174,31 @@ private:
     bool last_error_was_line_number_ = false;
     int same_n_replays_ = 0;
     OkAfterResend ok_after_resend_;
-    int oks_to_swallow_ = 0;
+    // Marlin answers a bad line with `Error:…`, `Resend: N`, `ok`, always in
+    // one piece: an `ok` right after an error or resend line is the resend's,
+    // not a line's. Decided by the order of the lines, never by time.
+    enum class AfterError { none, error_line, resend_line };
+    AfterError expecting_resend_ok_ = AfterError::none;
     int resends_without_ok_ = 0;  // while detecting the dialect
-    // The last communication error's "Last Line", to corroborate the request
-    // that follows (replies carry no checksum; noise can change a number).
-    std::optional<long long> error_last_line_;
+    // Replies carry no checksum: a request outside the plausible range is
+    // believed only when the same number comes three times in a row.
     std::optional<long long> implausible_request_;
-    int unsent_request_repeats_ = 0;  // the same request for a never-sent line, in a row
+    int implausible_repeats_ = 0;
     std::optional<TimePoint> resend_ok_wait_until_;
-    // Renumbering: until N0 M110 N0 is acknowledged, a request for the old
-    // counter's next number means the M110 was lost.
+    // Renumbering: until N0 M110 N0 is proven accepted, a request for the old
+    // counter's next number means the M110 was lost, and no job line is sent
+    // (so that request cannot also be one for a line of the new numbering).
     std::optional<long long> renumbered_from_;
+    bool garbled_since_renumber_ = false;
+    // Job lines are counted once, however often they are replayed.
+    long long counted_through_ = -1;
     // Something made the credit count doubtful (a resend, a probe, a stray
-    // ok): the stream ends only after a confirming probe is answered.
+    // or garbled reply): the stream ends only after the printer proves it has
+    // accepted every line, by answering an M114 sent after the last of them
+    // (its `X:… Y:… Z:…` report cannot be a late answer to anything else).
     bool credit_uncertain_ = false;
-    bool confirmation_sent_ = false;
+    std::optional<long long> barrier_n_;
+    bool barrier_proven_ = false;
 
     // Deadlines and probes.
     std::optional<TimePoint> deadline_;

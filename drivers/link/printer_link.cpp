@@ -138,6 +138,13 @@ void PrinterLink::handshake_step(const std::optional<StreamFailure>& failure) {
                    [this](const std::optional<StreamFailure>& f) { handshake_step(f); });
         return;
     }
+    // Marlin (and Prusa's fork of it) always writes `ok` after `Resend:`;
+    // knowing it beats detecting it from timing.
+    const std::string firmware = capabilities_.firmware_name();
+    if (options_.engine.ok_after_resend == OkAfterResend::detect &&
+        (firmware.rfind("Marlin", 0) == 0 || firmware.find("Prusa") != std::string::npos)) {
+        engine_.set_ok_after_resend(OkAfterResend::yes);
+    }
     change_connection(ConnectionEvent::handshake_done);
     log("ready: " + (capabilities_.firmware_name().empty() ? std::string("firmware did not answer M115")
                                                            : capabilities_.firmware_name()));

@@ -28,13 +28,16 @@ TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
     options.engine.flow.max_lines = window;
     options.engine.deadlines.ordinary = 2s;
     options.engine.quiet_probe_after = 30ms;
-    options.engine.ok_after_resend_wait = 20ms;
     options.start_wait = 2s;
+    // At 2% per byte, 41% of these 27-byte lines arrive corrupted, so the
+    // same line failing 10 times in a row (the default cut-off) is expected
+    // once in ~7,700 lines: genuine, not a loop. 30 in a row: 2e-12 a line.
+    options.engine.resend_loop_limit = 30;
     LinkHarness harness(mock, options);
     ASSERT_EQ(harness.connect(), "");
     const std::vector<std::string> program = short_moves(line_count);
     const auto failure = harness.stream(program, 600s);
-    ASSERT_FALSE(failure) << failure->reason;
+    ASSERT_FALSE(failure) << failure->reason << "\n" << harness.recent_traffic(80);
     EXPECT_EQ(check_executed_exactly_once(harness.executed_job(), program), "");
     int injected = 0;
     for (const MockLogEntry& entry : harness.mock().log()) injected += entry.is_fault() ? 1 : 0;

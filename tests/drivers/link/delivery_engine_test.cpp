@@ -55,11 +55,13 @@ struct Harness {
         return e;
     }
     void reply(std::string_view line) { engine.on_line(line, now); }
-    // After a fault the stream ends only once a confirming M105 is answered.
+    // After a fault the stream ends only once the printer answers an M114
+    // barrier sent after every line: its position report proves them all.
     void answer_confirmation() {
         ASSERT_EQ(engine.state(), StreamState::draining);
-        ASSERT_NE(wire.back().find(" M105*"), std::string::npos) << wire.back();
-        reply("ok T:20.0 /0.0");
+        ASSERT_NE(wire.back().find(" M114*"), std::string::npos) << wire.back();
+        reply("X:0.00 Y:0.00 Z:0.00 E:0.00 Count X:0 Y:0 Z:0");
+        reply("ok");
     }
     void advance(Duration d) {
         now += d;
@@ -112,10 +114,43 @@ TEST(DeliveryEngine, KeepsExactlyTheWindowInFlight) {
     Harness h(window_of(3));
     ListSource source(moves(10));
     h.engine.start(source, h.now);
-    EXPECT_EQ(h.wire.size(), 3u);
-    h.reply("ok");
+    h.reply("ok");  // M110
     EXPECT_EQ(h.wire.size(), 4u);
     EXPECT_EQ(h.engine.lines_in_flight(), 3);
+    h.reply("ok");
+    EXPECT_EQ(h.wire.size(), 5u);
+    EXPECT_EQ(h.engine.lines_in_flight(), 3);
+}
+
+// While the M110 is unanswered, "Resend: <old counter + 1>" means it was lost;
+// a job line numbered like that must not be on its way at the same time.
+TEST(DeliveryEngine, TheRenumberingGoesAloneUntilAcknowledged) {
+    Harness h(window_of(3));
+    ListSource source(moves(10));
+    h.engine.start(source, h.now);
+    EXPECT_EQ(h.wire, (std::vector<std::string>{"N0 M110 N0*125\n"}));
+    h.reply("ok");
+    EXPECT_EQ(h.wire.size(), 4u);
+}
+
+TEST(DeliveryEngine, AGarbledLineBeforeTheRenumberingsOkIsSettledByAProbe) {
+    Harness h(window_of(3));
+    ListSource first(moves(2));
+    h.engine.start(first, h.now);
+    for (int i = 0; i < 3; ++i) h.reply("ok");
+    ASSERT_EQ(h.engine.state(), StreamState::idle);  // the printer's counter is at 2
+    ListSource source(moves(10));
+    const std::size_t mark = h.wire.size();
+    h.engine.start(source, h.now);
+    h.reply("Err#r:checksum mismatch, Last Line: 2");  // perhaps the M110's own error
+    ASSERT_EQ(h.wire.back(), encode_line(1, "M105") + "\n");  // probed at once
+    h.reply("Resend: 3");  // the old counter: the M110 was lost
+    h.reply("ok");
+    h.reply("ok");         // the replayed M110, with nothing garbled since: proven
+    h.reply("ok T:20.0 /0.0");  // the replayed probe
+    EXPECT_EQ(h.sent_since(mark),
+              (std::vector<std::string>{"N0 M110 N0*125\n", encode_line(1, "M105") + "\n", "N0 M110 N0*125\n",
+                                        encode_line(1, "M105") + "\n", encode_line(2, "G1 X1") + "\n"}));
 }
 
 TEST(DeliveryEngine, PingPongSendsOneLineAtATime) {
@@ -196,6 +231,59 @@ TEST(DeliveryEngine, CoalescesRepetierStyleTripleResends) {
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);  // the one ok belongs to the resend
     for (int i = 0; i < 8; ++i) h.reply("ok");
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 8);
+}
+
+TEST(DeliveryEngine, AGarbledReplyWithLinesInFlightProbesAtOnce) {
+    Harness h(window_of(1));
+    ListSource source(moves(3));
+    h.engine.start(source, h.now);
+    h.reply("ok");    // M110; N1 in flight
+    h.reply("o+");    // its ok, garbled
+    ASSERT_EQ(h.wire.back(), encode_line(2, "M105") + "\n");
+    h.reply("ok T:20.0 /0.0");
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 1);
+    EXPECT_EQ(h.wire.back(), encode_line(3, "G1 X2") + "\n");
+}
+
+TEST(DeliveryEngine, AnOkRightAfterAnErrorBelongsToTheResendEvenIfTheResendIsGarbled) {
+    EngineOptions options = window_of(3);
+    options.ok_after_resend = OkAfterResend::yes;
+    Harness h(options);
+    ListSource source(moves(6));
+    h.engine.start(source, h.now);
+    h.reply("ok");  // M110; N1..N3 in flight
+    h.reply("Error:checksum mismatch, Last Line: 0");
+    h.reply("Resend: 1#");  // garbled
+    h.reply("ok");
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);
+}
+
+TEST(DeliveryEngine, TheOkOfAnIgnoredResendRequestIsNotCredit) {
+    EngineOptions options = window_of(3);
+    options.ok_after_resend = OkAfterResend::yes;
+    Harness h(options);
+    ListSource source(moves(6));
+    h.engine.start(source, h.now);
+    h.reply("ok");  // M110; N1..N3 in flight
+    h.reply("Error:checksum mismatch, Last Line: 0");
+    h.reply("Resend: 901");  // "Resend: 1" with a flipped bit: noise
+    h.reply("ok");
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);
+    EXPECT_EQ(h.engine.lines_in_flight(), 3);
+}
+
+TEST(DeliveryEngine, ALateOkAfterResendStillSettlesTheDialect) {
+    EngineOptions options = window_of(3);
+    options.ok_after_resend_wait = 50ms;
+    Harness h(options);
+    ListSource source(moves(6));
+    h.engine.start(source, h.now);
+    h.reply("ok");  // M110; N1..N3 in flight
+    h.reply("Error:checksum mismatch, Last Line: 0");
+    h.reply("Resend: 1");
+    h.reply("ok");  // the very next line: the resend's, whatever the clock says
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);
+    EXPECT_EQ(h.times_sent(1), 2);
 }
 
 TEST(DeliveryEngine, KeepsCreditExactWithoutOkAfterResend) {
@@ -295,6 +383,9 @@ TEST(DeliveryEngine, ARequestOutsideTheHistoryAbortsWithoutGuessing) {
     const std::size_t mark = h.wire.size();
     h.reply("Error:checksum mismatch, Last Line: 4");
     h.reply("Resend: 5");
+    EXPECT_FALSE(h.failure) << "an agreeing error line is no evidence: noise can hit both";
+    h.reply("Resend: 5");
+    h.reply("Resend: 5");
     ASSERT_TRUE(h.failure);
     EXPECT_NE(h.failure->reason.find("resend outside history"), std::string::npos) << h.failure->reason;
     EXPECT_EQ(h.wire.size(), mark);
@@ -312,7 +403,9 @@ TEST(DeliveryEngine, AnUncorroboratedImplausibleRequestIsTakenForNoise) {
     h.reply("Resend: 20");  // "Resend: 300" garbled
     EXPECT_FALSE(h.failure);
     EXPECT_EQ(h.wire.size(), mark);
-    h.reply("Resend: 20");  // asked twice: the printer means it
+    h.reply("Resend: 20");
+    EXPECT_FALSE(h.failure);
+    h.reply("Resend: 20");  // three times in a row: the printer means it
     ASSERT_TRUE(h.failure);
     EXPECT_NE(h.failure->reason.find("resend outside history"), std::string::npos);
 }
@@ -539,6 +632,7 @@ TEST(DeliveryEngine, AnInvalidLineFailsTheStreamNamingIt) {
     Harness h(window_of(3));
     ListSource source({"G1 X1", "G1 X2 (oops)"});
     h.engine.start(source, h.now);
+    h.reply("ok");  // M110
     ASSERT_TRUE(h.failure);
     EXPECT_NE(h.failure->reason.find("G1 X2 (oops)"), std::string::npos) << h.failure->reason;
 }

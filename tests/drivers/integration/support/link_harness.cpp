@@ -3,7 +3,9 @@
 #include "tests/drivers/integration/support/link_harness.hpp"
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
+#include <utility>
 
 #include "drivers/transport/serial_port.hpp"
 
@@ -156,6 +158,32 @@ std::vector<WireRecord> LinkHarness::replies() const {
     return replies_;
 }
 
+std::string LinkHarness::recent_traffic(std::size_t count) const {
+    std::vector<std::pair<Clock::time_point, std::string>> lines;
+    {
+        std::lock_guard lock(mutex_);
+        const std::size_t w0 = writes_.size() > count ? writes_.size() - count : 0;
+        const std::size_t r0 = replies_.size() > count ? replies_.size() - count : 0;
+        for (std::size_t i = w0; i < writes_.size(); ++i) lines.emplace_back(writes_[i].at, "> " + writes_[i].bytes);
+        for (std::size_t i = r0; i < replies_.size(); ++i) lines.emplace_back(replies_[i].at, "< " + replies_[i].bytes + "\n");
+    }
+    std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::string text;
+    const auto t0 = lines.empty() ? Clock::time_point{} : lines.front().first;
+    for (const auto& [at, line] : lines) {
+        text += std::to_string(std::chrono::duration_cast<std::chrono::microseconds>(at - t0).count()) + " us " + line;
+    }
+    const std::vector<MockLogEntry> log = mock_.log();
+    const std::size_t l0 = log.size() > count ? log.size() - count : 0;
+    text += "mock log:\n";
+    for (std::size_t i = l0; i < log.size(); ++i) {
+        const MockLogEntry& e = log[i];
+        text += e.is_fault() ? "! " + e.fault + " at " + std::to_string(e.at) + "\n"
+                             : "  N" + (e.n ? std::to_string(*e.n) : std::string("-")) + " " + e.cmd + "\n";
+    }
+    return text;
+}
+
 int LinkHarness::job_writes_of(long long n) const {
     std::lock_guard lock(mutex_);
     int count = 0;
@@ -197,7 +225,7 @@ std::string check_executed_exactly_once(const std::vector<MockLogEntry>& execute
             return "N" + std::to_string(*entry.n) + " executed after N" + std::to_string(*previous_n);
         }
         previous_n = entry.n;
-        if (entry.cmd == "M105") continue;  // the link's probes
+        if (entry.cmd == "M105" || entry.cmd == "M114") continue;  // the link's probes and barriers
         if (next_program_line >= program.size()) return "extra command executed: " + entry.cmd;
         if (entry.cmd != program[next_program_line]) {
             return "line " + std::to_string(next_program_line + 1) + " executed as '" + entry.cmd + "', sent '" +

@@ -62,6 +62,10 @@ public:
     int job_writes_of(long long n) const;
     void corrupt_first_write_of(long long n);
 
+    // The last `count` lines each way, merged by time ("> " sent, "< " received,
+    // "! " mock faults): what a failed test prints to explain itself.
+    std::string recent_traffic(std::size_t count) const;
+
     MockPrinterThread& mock() { return mock_; }
     link::PrinterLink& link() { return *link_; }
 
@@ -89,7 +93,7 @@ std::vector<std::string> short_moves(int count);
 
 // Checks the oracle: the numbered commands the mock executed in the job are
 // consecutive (each N exactly once, in order) and, without the link's M105
-// probes, equal `program`. Returns "" or a description of the first problem.
+// probes and M114 barriers, equal `program`. Returns "" or a description of the first problem.
 std::string check_executed_exactly_once(const std::vector<MockLogEntry>& executed,
                                         const std::vector<std::string>& program);
 
