@@ -12,6 +12,12 @@
 namespace lamina {
 namespace {
 
+std::string format_mm(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
 bool finite(Vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 float read_float(const char* p) {
@@ -118,13 +124,21 @@ std::vector<Triangle> parse_stl(std::string_view bytes, const std::string& sourc
     return triangles;
 }
 
-MeshImport mesh_to_model(std::vector<Triangle> triangles, const std::string& name) {
+MeshImport mesh_to_model(std::vector<Triangle> triangles, const std::string& name, const MeshImportOptions& options) {
     MeshImport result;
-    const MeshRepair repair = repair_mesh(triangles);
+    const MeshRepair repair = repair_mesh(triangles, options.weld_distance_mm);
+    if (repair.corners_welded)
+        result.warnings.push_back(name + ": " + std::to_string(repair.corners_welded) +
+                                  " facet corners moved onto a neighbour's within " +
+                                  format_mm(options.weld_distance_mm) + " mm (gaps closed)");
     if (repair.degenerate_dropped)
         result.warnings.push_back(name + ": dropped " + std::to_string(repair.degenerate_dropped) + " degenerate facets");
     if (repair.duplicates_dropped)
         result.warnings.push_back(name + ": dropped " + std::to_string(repair.duplicates_dropped) + " duplicated facets");
+    if (repair.hanging_dropped)
+        result.warnings.push_back(name + ": dropped " + std::to_string(repair.hanging_dropped) +
+                                  " facets of open sheets hanging off the closed surface at shared edges (they "
+                                  "bound no volume)");
     if (repair.flipped)
         result.warnings.push_back(name + ": turned " + std::to_string(repair.flipped) +
                                   " facets whose winding disagreed with their neighbours");
