@@ -120,6 +120,7 @@ void DeliveryEngine::reset_link() {
     failed_probes_ = 0;
     implausible_request_.reset();
     implausible_repeats_ = 0;
+    error_last_line_.reset();
 }
 
 // ---- sending --------------------------------------------------------------
@@ -304,11 +305,14 @@ std::optional<long long> DeliveryEngine::newest_in_flight_m105() const {
     return newest;
 }
 
-bool DeliveryEngine::probe_in_flight() const {
+bool DeliveryEngine::probe_in_flight() const { return probes_in_flight() > 0; }
+
+int DeliveryEngine::probes_in_flight() const {
+    int count = 0;
     for (const InFlightLine& line : window_.in_flight()) {
-        if (history_.contains(line.n) && history_.tag(line.n) == probe) return true;
+        if (history_.contains(line.n) && history_.tag(line.n) == probe) ++count;
     }
-    return false;
+    return count;
 }
 
 // ---- replies --------------------------------------------------------------
@@ -316,14 +320,17 @@ bool DeliveryEngine::probe_in_flight() const {
 void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
     const Reply reply = parse_reply(line);
     if (events_.reply) events_.reply(reply, line);
-    const bool resend = std::holds_alternative<ResendReply>(reply);
+    bool resend = std::holds_alternative<ResendReply>(reply);
     const AfterError after = expecting_resend_ok_;
+    const std::optional<long long> error_last_line = error_last_line_;
+    error_last_line_.reset();
     std::visit(Overloaded{
                    [&](const OkReply& ok) { handle_ok(ok, now); },
                    [&](const ResendReply& r) { handle_resend(r.line, now); },
                    [&](const CommErrorReply& error) {
                        last_error_was_line_number_ =
                            error.message.find("Line Number is not") != std::string::npos;
+                       error_last_line_ = error.last_line;
                    },
                    [&](const BusyReply&) {
                        failed_probes_ = 0;
@@ -344,7 +351,16 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
                        if (barrier_n_ && active()) barrier_proven_ = true;  // an M114 after every line
                    },
                    [&](const FatalReply& f) { fail("printer halted: " + f.message); },
-                   [&](const OtherReply&) { on_garbled(line, now); },
+                   [&](const OtherReply&) {
+                       if (after == AfterError::error_line && error_last_line) {
+                           // Error, then a garbled line where "Resend:" belongs: the
+                           // error's Last Line says what it asked for.
+                           resend = true;
+                           handle_resend(*error_last_line + 1, now);
+                       } else {
+                           on_garbled(line, now);
+                       }
+                   },
                    [&](const auto&) {},
                },
                reply);
@@ -522,10 +538,17 @@ void DeliveryEngine::on_garbled(std::string_view line, TimePoint now) {
     if (line.starts_with("echo:") || line.starts_with("//")) return;  // chatter, not a reply
     credit_uncertain_ = true;
     if (renumbered_from_) garbled_since_renumber_ = true;
+    // Only what may have been an `ok…` (one of its first two letters
+    // flipped) or a short resend request is worth a probe; a garbled
+    // temperature report or error text is not.
+    const bool maybe_ok = line.size() >= 2 && (line[0] == 'o' || line[1] == 'k');
+    constexpr std::size_t longest_resend_line = 24;
+    if (!maybe_ok && line.size() > longest_resend_line) return;
     // The probe may exceed the line window (a lost ok leaves it looking
     // full), never the printer's receive buffer.
     constexpr std::size_t probe_bytes = 16;
-    if (!probe_in_flight() && window_.bytes_in_flight() + probe_bytes <= window_.limits().max_bytes) {
+    // One more probe if the one in flight may be what was garbled.
+    if (probes_in_flight() < 2 && window_.bytes_in_flight() + probe_bytes <= window_.limits().max_bytes) {
         send_probe(now, false, "garbled reply");
     }
 }

@@ -144,6 +144,7 @@ private:
     bool take_resend_ok(TimePoint now);
     std::optional<long long> newest_in_flight_m105() const;
     bool probe_in_flight() const;
+    int probes_in_flight() const;
     std::string body_of(long long n) const;
 
     EngineOptions options_;
@@ -184,6 +185,9 @@ private:
     // believed only when the same number comes three times in a row.
     std::optional<long long> implausible_request_;
     int implausible_repeats_ = 0;
+    // The "Last Line" of an error line just received: if the resend line
+    // after it is garbled, Last Line + 1 is what it asked for.
+    std::optional<long long> error_last_line_;
     std::optional<TimePoint> resend_ok_wait_until_;
     // Renumbering: until N0 M110 N0 is proven accepted, a request for the old
     // counter's next number means the M110 was lost, and no job line is sent

@@ -3,10 +3,13 @@
 // executed exactly once, in order. The mock runs its wire fast (1 Mbaud) and
 // its motion 100x accelerated to keep the sweep short. The default run covers
 // seeds 1-2 for every window with 2,000 lines (about a minute);
-// DISABLED_FullSweep (CTest drivers_integration_full_sweep, LABEL slow) runs
+// DISABLED_FullSweep (CTest drivers_integration_full_sweep_*, LABEL slow) runs
 // the 10,000 lines for seeds 1-20 x windows 1, 2, 4.
+// LAMINA_TRAFFIC_DUMP=FILE writes the whole exchange of a run, with times.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <tuple>
 
 #include "tests/drivers/integration/support/link_harness.hpp"
@@ -38,6 +41,9 @@ TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
     const std::vector<std::string> program = short_moves(line_count);
     const auto failure = harness.stream(program, 600s);
     ASSERT_FALSE(failure) << failure->reason << "\n" << harness.recent_traffic(80);
+    if (const char* dump = std::getenv("LAMINA_TRAFFIC_DUMP")) {  // for studying where the time goes
+        std::ofstream(dump) << harness.recent_traffic(1000000);
+    }
     EXPECT_EQ(check_executed_exactly_once(harness.executed_job(), program), "");
     int injected = 0;
     for (const MockLogEntry& entry : harness.mock().log()) injected += entry.is_fault() ? 1 : 0;

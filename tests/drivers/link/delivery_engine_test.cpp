@@ -142,7 +142,7 @@ TEST(DeliveryEngine, AGarbledLineBeforeTheRenumberingsOkIsSettledByAProbe) {
     ListSource source(moves(10));
     const std::size_t mark = h.wire.size();
     h.engine.start(source, h.now);
-    h.reply("Err#r:checksum mismatch, Last Line: 2");  // perhaps the M110's own error
+    h.reply("Rese#d: 3");  // garbled: perhaps the M110 was refused
     ASSERT_EQ(h.wire.back(), encode_line(1, "M105") + "\n");  // probed at once
     h.reply("Resend: 3");  // the old counter: the M110 was lost
     h.reply("ok");
@@ -256,6 +256,22 @@ TEST(DeliveryEngine, AnOkRightAfterAnErrorBelongsToTheResendEvenIfTheResendIsGar
     h.reply("Resend: 1#");  // garbled
     h.reply("ok");
     EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);
+}
+
+TEST(DeliveryEngine, AGarbledResendLineIsReadFromTheErrorBeforeIt) {
+    EngineOptions options = window_of(1);
+    options.ok_after_resend = OkAfterResend::yes;
+    Harness h(options);
+    ListSource source(moves(3));
+    h.engine.start(source, h.now);
+    h.reply("ok");  // M110; N1 in flight
+    h.reply("Error:checksum mismatch, Last Line: 0");
+    h.reply("Rusend: 1");  // garbled
+    EXPECT_EQ(h.times_sent(1), 2);
+    h.reply("ok");  // the resend's
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 0);
+    h.reply("ok");
+    EXPECT_EQ(h.engine.job_lines_acknowledged(), 1);
 }
 
 TEST(DeliveryEngine, TheOkOfAnIgnoredResendRequestIsNotCredit) {
