@@ -2,6 +2,7 @@
 #include "bench/compare/cad/cad_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -86,9 +87,27 @@ testing::ExactSection as_exact_section(const PolygonSection& s) {
     return out;
 }
 
+// OpenCASCADE's sections at the other slicers' layer planes, shared by
+// every STL of the model: their planes are the same wherever the mesh's
+// bottom is (a planar face, as in every shared STEP model).
+class SectionCache {
+public:
+    explicit SectionCache(const OcctShape& shape) : shape_(shape) {}
+    const PolygonSection& at(double z) {
+        const long long key = std::llround(z * 1e6);
+        auto it = sections_.find(key);
+        if (it == sections_.end()) it = sections_.emplace(key, shape_.section(z, kExactChord)).first;
+        return it->second;
+    }
+
+private:
+    const OcctShape& shape_;
+    std::map<long long, PolygonSection> sections_;
+};
+
 void run_tessellation(const Plan& plan, const std::string& name, const OcctShape& shape, double t,
                       const std::vector<Height>& heights, const std::map<double, PolygonSection>& exact,
-                      RunResult& result, bool verbose) {
+                      SectionCache& cache, RunResult& result, bool verbose) {
     const double t0 = thread_cpu_ms();
     const std::vector<Triangle> mesh = shape.mesh(t);
     const TriangleSlicer slicer(mesh, std::max(4 * t, 0.05));
@@ -103,8 +122,8 @@ void run_tessellation(const Plan& plan, const std::string& name, const OcctShape
     }
     if (verbose) std::fprintf(stderr, "  %s BRepMesh t=%g: %zu triangles\n", name.c_str(), t, slicer.triangle_count());
     if (plan.external) {
-        const LayerScorer score = [&shape](const Layer& layer, double tolerance) {
-            return score_against_polygons(layer, shape.section(layer.z, kExactChord), tolerance);
+        const LayerScorer score = [&cache](const Layer& layer, double tolerance) {
+            return score_against_polygons(layer, cache.at(layer.z), tolerance);
         };
         plan.external(name, t, mesh, score, result);
     }
@@ -155,7 +174,9 @@ RunResult run_cad_model(const Plan& plan, const CadModelFile& file, bool verbose
         const std::vector<Height> heights = heights_of(shape);
         std::map<double, PolygonSection> exact;
         for (const Height& h : heights) exact.emplace(h.z, shape.section(h.z, kExactChord));
-        for (double t : plan.chord_tolerances) run_tessellation(plan, file.name, shape, t, heights, exact, result, verbose);
+        SectionCache cache(shape);
+        for (double t : plan.chord_tolerances)
+            run_tessellation(plan, file.name, shape, t, heights, exact, cache, result, verbose);
         for (double tau : plan.point_tolerances) run_point_based(file, tau, heights, exact, result, verbose);
         for (const Height& h : heights)
             if (h.kind == HeightKind::touch) result.exact_kept.emplace_back(file.name, as_exact_section(exact.at(h.z)));

@@ -27,7 +27,7 @@ namespace {
 
 constexpr double kLayerHeight = 0.2;    // first layer too
 constexpr double kHalfLineWidth = 0.2;  // 0.4 mm walls: the outer wall's centre is 0.2 mm inside
-constexpr int kMaxScoredLayers = 40;    // per run, evenly spread (the first layer is never scored)
+constexpr int kMaxScoredLayers = 12;    // per run, evenly spread (the first layer is never scored)
 
 std::string find_on_path(const std::string& program) {
     const char* path = std::getenv("PATH");

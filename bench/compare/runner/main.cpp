@@ -11,6 +11,8 @@
 //   bench_compare --markdown FILE --svg-dir DIR --svg-link REL [--models a,b]
 //                 [--chord 0.5,0.1] [--tau 0.05,0.02] [--step-dir DIR]
 //                 [--jobs N] [--no-external] [--command TEXT] [--work-dir DIR] [--quiet]
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -78,6 +80,22 @@ std::string machine_description() {
     std::snprintf(b, sizeof b, "%u cores (nproc), %s; load average %.1f (1 min) / %.1f (5 min) at the start — the machine was shared",
                   std::thread::hardware_concurrency(), model.c_str(), l1, l5);
     return b;
+}
+
+std::string load_average() {
+    std::ifstream loadavg("/proc/loadavg");
+    double l1 = 0, l5 = 0;
+    loadavg >> l1 >> l5;
+    char b[64];
+    std::snprintf(b, sizeof b, "%.1f (1 min) / %.1f (5 min)", l1, l5);
+    return b;
+}
+
+double cpu_seconds(int who) {
+    rusage usage{};
+    getrusage(who, &usage);
+    auto s = [](timeval t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6; };
+    return s(usage.ru_utime) + s(usage.ru_stime);
 }
 
 std::string utc_now() {
@@ -200,6 +218,9 @@ int run(int argc, char** argv) {
     RunResult result;
     for (RunResult& r : run_tasks(tasks, o.jobs)) result.append(std::move(r));
     context.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    context.cpu_seconds = cpu_seconds(RUSAGE_SELF);
+    context.child_cpu_seconds = cpu_seconds(RUSAGE_CHILDREN);
+    context.load_at_end = load_average();
     write_report(result, o.plan, context, o.markdown, o.svg_dir, o.svg_link);
     std::size_t point_errors = 0;
     for (const Row& r : result.rows)

@@ -16,6 +16,9 @@ struct RunContext {
     std::string machine;                    // nproc, CPU model, load average at start
     int jobs = 1;                           // worker threads
     double total_seconds = 0;               // wall time of the measurements
+    double cpu_seconds = 0;                 // CPU time of bench_compare's threads
+    double child_cpu_seconds = 0;           // CPU time of the other slicers' processes
+    std::string load_at_end;                // load average when the measurements ended
     std::string external_slicers;           // what was found of prusa-slicer / CuraEngine
     std::string external_settings;          // how they were run
     std::vector<std::string> example_models;
