@@ -36,8 +36,11 @@ struct DaemonConfig {
     std::string models_dir = "/var/lib/lamina/models";
     std::string state_dir = "/var/lib/lamina";
     // How many layers the slicing worker may run ahead of the layer being
-    // printed. Skins need k layers above a layer before its G-code is final,
-    // so the budget must cover that; more only costs memory.
+    // printed. Skins need k = top_layers layers above a layer before its
+    // G-code is final, and the worker holds one layer more while it waits for
+    // room, so the depth actually used is max(lookahead_layers, k + 2)
+    // (daemon/job/lookahead_budget.hpp; job.status reports both as
+    // lookahead_layers and effective_lookahead_layers). More only costs memory.
     int lookahead_layers = 4;
     std::string log_level = "info";
     std::size_t max_request_bytes = 1 << 20;  // a longer request line gets −32006

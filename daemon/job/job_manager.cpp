@@ -27,11 +27,15 @@ JobManager::JobManager(asio::io_context& io, PrinterChannel& printer, JobRecordS
       printer_(printer),
       store_(store),
       lookahead_layers_(lookahead_layers),
-      observers_(std::move(observers)) {
+      observers_(std::move(observers)),
+      effective_lookahead_(lookahead_layers) {
     if (auto last = store_.recover_interrupted()) record_ = *last;
 }
 
-JobManager::~JobManager() { stop_worker(); }
+JobManager::~JobManager() {
+    stop_worker();
+    retired_.clear();  // each joins: a worker still loading a model is waited for
+}
 
 bool JobManager::transition(JobEvent event) {
     JobState before = machine_.state();
@@ -49,39 +53,63 @@ void JobManager::changed() {
     if (observers_.changed) observers_.changed(record_);
 }
 
-WorkerObserver JobManager::worker_observer(long long job_id) {
-    // Each callback carries the job id: news from an earlier job is ignored.
+WorkerObserver JobManager::worker_observer(long long generation) {
+    // Each callback carries the worker's generation: news from a stopped
+    // (retired) worker or an earlier job is ignored.
     WorkerObserver o;
-    o.sliced = [this, job_id](std::size_t index, const Layer& layer) {
-        asio::post(io_, [this, job_id, index, layer]() {
-            if (record_.id != job_id) return;
+    o.prepared = [this, generation](std::size_t count, int, int effective, std::shared_ptr<const PatchIndex> index) {
+        asio::post(io_, [this, generation, count, effective, index = std::move(index)]() mutable {
+            if (worker_generation_ == generation) on_prepared(count, effective, std::move(index));
+        });
+    };
+    o.load_failed = [this, generation](std::string reason) {
+        asio::post(io_, [this, generation, reason = std::move(reason)] {
+            if (worker_generation_ == generation && is_running(machine_.state())) fail(reason);
+        });
+    };
+    o.sliced = [this, generation](std::size_t index, const Layer& layer) {
+        asio::post(io_, [this, generation, index, layer]() {
+            if (worker_generation_ != generation) return;
             record_.layers_sliced = std::max(record_.layers_sliced, index + 1);
             recent_layers_[index] = layer;
-            while (recent_layers_.size() > static_cast<std::size_t>(2 * lookahead_layers_ + 4))
+            while (recent_layers_.size() > static_cast<std::size_t>(2 * effective_lookahead_ + 4))
                 recent_layers_.erase(recent_layers_.begin());
             if (observers_.sliced) observers_.sliced(index, layer);
         });
     };
-    o.queued = [this, job_id] {
-        asio::post(io_, [this, job_id] {
-            if (record_.id == job_id) feed();
+    o.queued = [this, generation] {
+        asio::post(io_, [this, generation] {
+            if (worker_generation_ == generation) feed();
         });
     };
-    o.finished = [this, job_id] {
-        asio::post(io_, [this, job_id] {
-            if (record_.id != job_id) return;
+    o.finished = [this, generation] {
+        asio::post(io_, [this, generation] {
+            if (worker_generation_ != generation) return;
             worker_done_ = true;
             feed();
         });
     };
-    o.failed = [this, job_id](std::size_t index, std::string reason) {
-        asio::post(io_, [this, job_id, index, reason] {
-            if (record_.id != job_id || !is_running(machine_.state())) return;
+    o.failed = [this, generation](std::size_t index, std::string reason) {
+        asio::post(io_, [this, generation, index, reason] {
+            if (worker_generation_ != generation || !is_running(machine_.state())) return;
             fail("model error at layer " + std::to_string(index) + ": " + reason);
         });
     };
     o.stopped = [] {};
+    o.exited = [this] { asio::post(io_, [this] { reap_workers(); }); };
     return o;
+}
+
+void JobManager::on_prepared(std::size_t layer_count, int effective_lookahead,
+                             std::shared_ptr<const PatchIndex> index) {
+    loading_ = false;
+    record_.total_layers = layer_count;
+    effective_lookahead_ = effective_lookahead;
+    if (index) index_ = std::move(index);
+    log_info("job", "job " + std::to_string(record_.id) + ": model loaded, " + std::to_string(layer_count) +
+                        " layers, look-ahead " + std::to_string(effective_lookahead) + " layers");
+    store_.save(record_);
+    changed();
 }
 
 long long JobManager::start(JobSpec spec) {
@@ -94,13 +122,13 @@ long long JobManager::start(JobSpec spec) {
     record_.id = id;
     record_.file = spec.file;
     record_.profile = spec.profile;
-    record_.total_layers = spec.source->layer_count();
+    record_.total_layers = 0;  // known once the worker has loaded the model
     record_.started_at = unix_now();
     park_ = spec.park;
     tracker_.reset();
-    int planner_hold = spec.planner->layers_needed_ahead();
-    int capacity = std::max(1, lookahead_layers_ - planner_hold - 1);
-    queue_ = std::make_shared<LookaheadQueue>(static_cast<std::size_t>(capacity));
+    loading_ = true;
+    effective_lookahead_ = lookahead_layers_;
+    queue_ = std::make_shared<LookaheadQueue>(1);  // the worker sizes it once the planner is known
     worker_done_ = false;
     current_.reset();
     current_pos_ = 0;
@@ -108,8 +136,8 @@ long long JobManager::start(JobSpec spec) {
     sent_all_ = acked_all_ = 0;
     drained_waiters_.clear();
     recent_layers_.clear();
-    worker_ = std::make_unique<SlicingWorker>(std::move(spec.source), std::move(spec.planner), queue_,
-                                              worker_observer(id));
+    worker_ = std::make_unique<SlicingWorker>(std::move(spec.prepare), lookahead_layers_, queue_,
+                                              worker_observer(++worker_generation_));
     transition(JobEvent::start);
     worker_->start();
     return id;
@@ -257,10 +285,16 @@ void JobManager::fail(const std::string& reason) {
 }
 
 void JobManager::stop_worker() {
+    loading_ = false;
     if (!worker_) return;
-    worker_->stop();
-    worker_->join();  // the worker leaves at once when waiting, or after its current layer
-    worker_.reset();
+    worker_->stop();  // it leaves at once when waiting, after its current layer, or once its model is loaded
+    retired_.push_back(std::move(worker_));
+    ++worker_generation_;
+    reap_workers();
+}
+
+void JobManager::reap_workers() {
+    std::erase_if(retired_, [](const std::unique_ptr<SlicingWorker>& w) { return w->has_exited(); });  // joins
 }
 
 double JobManager::elapsed_seconds() const {

@@ -4,12 +4,20 @@
 // state (through JobStateMachine), where pause/resume/cancel scripts run, and
 // where the job record is saved. Worker news arrives by asio::post.
 //
-// The look-ahead budget: the worker may be at most `lookahead_layers` layers
-// ahead of the layer being sent. Of those, the planner holds
-// layers_needed_ahead() (skins), the worker one more while it waits for room,
-// ("ahead" counts layer indices: highest sliced index − index being sent)
-// and the queue the rest — so the queue's capacity is
-// lookahead − planner − 1 (at least 1).
+// A job starts in `slicing` with loading() true: the worker loads the model
+// on its own thread (prepared_job.hpp), so the loop keeps serving while a big
+// file is parsed; a model that cannot be loaded fails the job with the
+// loader's message. Once loaded, the total layer count and the effective
+// look-ahead depth are known.
+//
+// The look-ahead budget (lookahead_budget.hpp): the worker may be at most
+// effective_lookahead() = max(lookahead_layers, planner hold + 2) layers ahead
+// of the layer being sent ("ahead" counts layer indices: highest sliced index
+// − index being sent).
+//
+// A stopped worker (cancel, failure) is not joined on the loop: it is retired
+// and joined once it reports that its thread has exited, so a cancel during a
+// long model load answers at once.
 #pragma once
 
 #include <asio/io_context.hpp>
@@ -26,6 +34,7 @@
 #include "daemon/job/layer_source.hpp"
 #include "daemon/job/lookahead_queue.hpp"
 #include "daemon/job/position_tracker.hpp"
+#include "daemon/job/prepared_job.hpp"
 #include "daemon/job/printer_channel.hpp"
 #include "daemon/job/slicing_worker.hpp"
 
@@ -40,8 +49,7 @@ public:
 struct JobSpec {
     std::string file;
     std::string profile;
-    std::unique_ptr<LayerSource> source;
-    std::unique_ptr<GcodePlanner> planner;
+    JobPreparer prepare;  // run first on the worker thread: loads the model
     ParkSettings park;  // pause, resume and cancel scripts (position_tracker.hpp)
 };
 
@@ -57,8 +65,9 @@ public:
                Observers observers);
     ~JobManager();
 
-    // Starts slicing at once; printing starts with the first line. Throws
-    // JobStateError when a job is running or the printer is not ready.
+    // Starts the worker at once (it loads the model, then slices); printing
+    // starts with the first line. Throws JobStateError when a job is running
+    // or the printer is not ready.
     long long start(JobSpec spec);
     // Each answers through `done` once finished (pause: the pause script is
     // acknowledged). Throw JobStateError when not allowed now.
@@ -73,6 +82,14 @@ public:
     void on_room() { feed(); }
 
     const JobRecord& record() const { return record_; }
+    // The running job's model is still being loaded (state slicing, no layer count yet).
+    bool loading() const { return loading_; }
+    // The depth the worker actually keeps (lookahead_budget.hpp); the
+    // configured one until the current job's model is loaded.
+    int effective_lookahead() const { return effective_lookahead_; }
+    int configured_lookahead() const { return lookahead_layers_; }
+    // The last loaded job's patch index (job.layer), or null.
+    std::shared_ptr<const PatchIndex> patch_index() const { return index_; }
     JobState state() const { return machine_.state(); }
     std::size_t queued_layers() const { return queue_ ? queue_->size() : 0; }
     std::size_t queue_capacity() const { return queue_ ? queue_->capacity() : 0; }
@@ -94,8 +111,10 @@ private:
     void check_finished();
     void run_script(const std::vector<std::string>& script, std::function<void()> then);
     void stop_worker();
+    void reap_workers();
+    void on_prepared(std::size_t layer_count, int effective_lookahead, std::shared_ptr<const PatchIndex> index);
     void changed();
-    WorkerObserver worker_observer(long long job_id);
+    WorkerObserver worker_observer(long long generation);
 
     asio::io_context& io_;
     PrinterChannel& printer_;
@@ -109,6 +128,11 @@ private:
     PositionTracker tracker_;  // where the head is, from the job lines sent
     std::shared_ptr<LookaheadQueue> queue_;
     std::unique_ptr<SlicingWorker> worker_;
+    long long worker_generation_ = 0;  // news from a worker of another generation is ignored
+    std::vector<std::unique_ptr<SlicingWorker>> retired_;  // stopped, joined once exited
+    bool loading_ = false;
+    int effective_lookahead_;
+    std::shared_ptr<const PatchIndex> index_;
     bool worker_done_ = false;     // everything is in the queue
     std::optional<LayerGcode> current_;
     std::size_t current_pos_ = 0;

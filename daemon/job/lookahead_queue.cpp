@@ -36,6 +36,19 @@ bool LookaheadQueue::closed() const {
     return closed_;
 }
 
+std::size_t LookaheadQueue::capacity() const {
+    std::lock_guard lock(mutex_);
+    return capacity_;
+}
+
+void LookaheadQueue::set_capacity(std::size_t capacity_layers) {
+    {
+        std::lock_guard lock(mutex_);
+        capacity_ = std::max<std::size_t>(1, capacity_layers);
+    }
+    room_.notify_all();
+}
+
 std::size_t LookaheadQueue::size() const {
     std::lock_guard lock(mutex_);
     return layers_.size();

@@ -36,7 +36,10 @@ public:
     void close();
     bool closed() const;
     std::size_t size() const;
-    std::size_t capacity() const { return capacity_; }
+    std::size_t capacity() const;
+    // The worker sizes the queue once it knows the planner's hold
+    // (lookahead_budget.hpp), before its first push.
+    void set_capacity(std::size_t capacity_layers);
 
 private:
     mutable std::mutex mutex_;

@@ -124,8 +124,7 @@ int cmd_print(const Context& c) {
     if (auto p = a.get("--profile")) params["profile"] = *p;
     if (auto m = a.get("--material")) params["material"] = *m;
     json started = client.call("job.start", params);
-    std::cout << "job " << started.value("job", 0) << ": printing " << file << " (" << started.value("total_layers", 0)
-              << " layers)\n";
+    std::cout << "job " << started.value("job", 0) << ": printing " << file << "\n";
     return a.has("--watch") ? watch_job(client) : 0;
 }
 

@@ -19,6 +19,10 @@ std::string ProgressView::duration(double seconds) {
 
 namespace {
 long long layer_shown(const json& s) { return s.value("layer_printing", -1LL) + 1; }
+// The state, or "loading" while the daemon still loads the job's model.
+std::string state_shown(const json& s) {
+    return s.value("loading", false) ? std::string("loading") : s.value("state", std::string("?"));
+}
 }  // namespace
 
 std::string ProgressView::bar_line(const json& s, int width) {
@@ -34,14 +38,14 @@ std::string ProgressView::bar_line(const json& s, int width) {
                   progress * 100, layer_shown(s), s.value("total_layers", 0LL), s.value("layers_sliced", 0LL),
                   duration(s.value("elapsed_s", 0.0)).c_str(),
                   remaining.is_number() ? duration(remaining.get<double>()).c_str() : "--:--",
-                  s.value("resends", 0LL), s.value("state", std::string("?")).c_str());
+                  s.value("resends", 0LL), state_shown(s).c_str());
     return bar + text;
 }
 
 std::string ProgressView::plain_line(const json& s) {
     char text[256];
     std::snprintf(text, sizeof text, "%s: layer %lld/%lld, sliced %lld, %lld lines acknowledged, %lld resends",
-                  s.value("state", std::string("?")).c_str(), layer_shown(s), s.value("total_layers", 0LL),
+                  state_shown(s).c_str(), layer_shown(s), s.value("total_layers", 0LL),
                   s.value("layers_sliced", 0LL), s.value("lines_acknowledged", 0LL), s.value("resends", 0LL));
     return text;
 }
@@ -53,7 +57,7 @@ void ProgressView::show(const json& status) {
         return;
     }
     // Plain: a line when the layer or the state changes (not the counters).
-    std::string key = status.value("state", std::string()) + "/" + std::to_string(layer_shown(status));
+    std::string key = state_shown(status) + "/" + std::to_string(layer_shown(status));
     if (key == last_plain_) return;
     last_plain_ = key;
     out_ << plain_line(status) << "\n" << std::flush;

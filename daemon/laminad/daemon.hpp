@@ -66,7 +66,6 @@ private:
     PrinterService printer_;
     JobManager jobs_;
     control::ControlServer server_;
-    std::shared_ptr<const PatchIndex> job_index_;  // the current job's patches (for job.layer)
     double job_tolerance_mm_ = 0.02;
     std::vector<std::jthread> helpers_;
     JobState last_notified_state_ = JobState::idle;

@@ -39,7 +39,9 @@ json Daemon::job_status() const {
     auto remaining = jobs_.remaining_seconds();
     status["remaining_s"] = remaining ? json(*remaining) : json(nullptr);
     status["layers_ahead"] = r.layer_printing >= 0 ? static_cast<long long>(r.layers_sliced) - 1 - r.layer_printing : 0;
-    status["lookahead_layers"] = options_.config.lookahead_layers;
+    status["loading"] = jobs_.loading();
+    status["lookahead_layers"] = jobs_.configured_lookahead();
+    status["effective_lookahead_layers"] = jobs_.effective_lookahead();
     status["queued_layers"] = jobs_.queued_layers();
     status["resends"] = printer_.resends();
     return status;
@@ -62,20 +64,19 @@ json Daemon::start_job(const rpc::Params& p) {
     } catch (const InputError& e) {
         throw rpc::RpcError(rpc::invalid_params, e.what());
     }
-    CoreJobParts parts;
-    try {
-        Model model = load_model_file(path, nullptr, ModelLoadOptions{tolerance});
-        parts = make_core_job(std::move(model), settings, tolerance);
-    } catch (const InputError& e) {
-        throw rpc::RpcError(rpc::bad_model, e.what());
-    }
     if (std::string error = printer_.begin_job_stream(); !error.empty())
         throw rpc::RpcError(rpc::printer_error, "cannot start the job: " + error);
     JobSpec spec;
     spec.file = file;
     spec.profile = profile;
-    spec.source = std::move(parts.source);
-    spec.planner = std::move(parts.planner);
+    // Loading and indexing the model is the worker's first task (a big STEP
+    // file takes seconds): a model that cannot be loaded fails the job with
+    // the loader's message.
+    spec.prepare = [path, settings, tolerance](std::stop_token) {
+        Model model = load_model_file(path, nullptr, ModelLoadOptions{tolerance});
+        CoreJobParts parts = make_core_job(std::move(model), settings, tolerance);
+        return PreparedJob{std::move(parts.source), std::move(parts.planner), parts.index};
+    };
     spec.park = ParkSettings{settings.park_x_mm, settings.park_y_mm, settings.park_lift_mm,
                              settings.travel_speed_mm_s * 60, settings.max_feedrate_z_mm_s * 60};
     long long id = 0;
@@ -85,13 +86,12 @@ json Daemon::start_job(const rpc::Params& p) {
         printer_.end_job_stream();
         throw rpc::RpcError(rpc::wrong_state, e.what());
     }
-    job_index_ = parts.index;
     job_tolerance_mm_ = tolerance;
-    return {{"job", id}, {"file", file}, {"profile", profile}, {"total_layers", jobs_.record().total_layers}};
+    return {{"job", id}, {"file", file}, {"profile", profile}, {"state", to_string(jobs_.state())}};
 }
 
 void Daemon::slice_layer_for_request(std::size_t index, bool svg, control::Responder respond) {
-    std::shared_ptr<const PatchIndex> patches = job_index_;
+    std::shared_ptr<const PatchIndex> patches = jobs_.patch_index();
     SliceSettings slicing = patches->settings();
     std::vector<double> heights = layer_heights(patches->bounds(), slicing);
     if (index >= heights.size())
@@ -121,13 +121,14 @@ void Daemon::slice_layer_for_request(std::size_t index, bool svg, control::Respo
 
 void Daemon::register_job_methods() {
     // {"method":"job.start","params":{"file":"sphere.json","profile":"generic-i3","settings":{"infill_density_percent":15}}}
-    // → (at once) {"result":{"job":3,"file":"sphere.json","profile":"generic-i3","total_layers":200}}
+    // → (at once; the model is loaded by the job's worker) {"result":{"job":3,"file":"sphere.json","profile":"generic-i3","state":"slicing"}}
     methods_.add_immediate("job.start", true,
                            [this](const control::CallContext&, const rpc::Params& p) { return start_job(p); });
 
     // {"method":"job.status"} → {"result":{"state":"printing","layer_printing":12,"layers_sliced":16,
     //   "total_layers":200,"progress":0.06,"lines_sent":5120,"lines_acknowledged":5117,"resends":0,
-    //   "elapsed_s":61.2,"remaining_s":950.3,"last_error":""}}
+    //   "elapsed_s":61.2,"remaining_s":950.3,"last_error":"","loading":false,"lookahead_layers":4,
+    //   "effective_lookahead_layers":6,"layers_ahead":5,"queued_layers":1}}
     methods_.add_immediate("job.status", false,
                            [this](const control::CallContext&, const rpc::Params&) { return job_status(); });
 
@@ -169,15 +170,16 @@ void Daemon::register_job_methods() {
     // → {"result":{"index":12,"layer":{"z":2.5,"regions":[…],"touches":[…]},"svg":"<svg …"}}
     methods_.add("job.layer", control::Method{[this](const control::CallContext&, const rpc::Params& p,
                                                      control::Responder respond) {
-                                                  if (!job_index_)
-                                                      throw rpc::RpcError(rpc::not_found, "not found: no job has been started");
+                                                  std::shared_ptr<const PatchIndex> job_index = jobs_.patch_index();
+                                                  if (!job_index)
+                                                      throw rpc::RpcError(rpc::not_found, "not found: no job's model is loaded");
                                                   bool svg = p.optional_boolean("svg").value_or(false);
                                                   std::size_t index = 0;
                                                   if (auto i = p.optional_integer("index", 0, 1000000)) {
                                                       index = static_cast<std::size_t>(*i);
                                                   } else if (auto z = p.optional_number("z")) {
-                                                      double h = job_index_->settings().layer_height_mm;
-                                                      double from = job_index_->bounds().min.z;
+                                                      double h = job_index->settings().layer_height_mm;
+                                                      double from = job_index->bounds().min.z;
                                                       if (*z < from) throw rpc::RpcError(rpc::not_found, "not found: z below the model");
                                                       index = static_cast<std::size_t>((*z - from) / h);
                                                   } else {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <thread>
 
 #include <asio/io_context.hpp>
@@ -58,8 +59,18 @@ protected:
         JobSpec s;
         s.file = "cube.json";
         s.profile = "generic-i3";
-        s.source = std::make_unique<FakeLayerSource>(layers, fail_at);
-        s.planner = std::make_unique<FakePlanner>(ahead, lines_per_layer);
+        s.prepare = ready_job(std::make_unique<FakeLayerSource>(layers, fail_at),
+                              std::make_unique<FakePlanner>(ahead, lines_per_layer));
+        return s;
+    }
+
+    // A job whose model "loads" until the test opens the gate (a big STEP file).
+    JobSpec slow_loading_spec(std::shared_future<void> gate, std::size_t layers, int ahead) {
+        JobSpec s = spec(layers, ahead, 3);
+        s.prepare = [gate, ready = s.prepare](std::stop_token stop) {
+            gate.wait();
+            return ready(stop);
+        };
         return s;
     }
 
@@ -111,6 +122,63 @@ TEST_F(JobManagerTest, TheWorkerStaysWithinTheLookaheadBudgetOfThePrintedLayer) 
     // The highest sliced layer index minus the index of the layer being sent.
     EXPECT_LE(max_ahead_, 5) << "the worker ran further ahead than the look-ahead budget";
     EXPECT_GE(max_ahead_, 4) << "the budget should be used (the queue was kept full)";
+}
+
+TEST_F(JobManagerTest, TheEffectiveLookaheadIsTheConfiguredDepthOrThePlannersHoldPlusTwo) {
+    // Configured 2, but the planner holds 4 layers for the skins: the worker
+    // needs 4 + 1 (its own) + 1 (the queue) = 6.
+    auto& m = make_manager(2);
+    m.start(spec(60, 4, 4));
+    ASSERT_TRUE(print_until([&] { return m.state() == JobState::done; }));
+    EXPECT_EQ(m.effective_lookahead(), 6);
+    EXPECT_EQ(m.configured_lookahead(), 2);
+    EXPECT_LE(max_ahead_, 6) << "the worker ran further ahead than the effective depth";
+    EXPECT_GE(max_ahead_, 5) << "the effective depth should be used";
+}
+
+TEST_F(JobManagerTest, AJobLoadsItsModelOnTheWorkerWhileTheLoopKeepsRunning) {
+    auto& m = make_manager(4);
+    std::promise<void> open_gate;
+    m.start(slow_loading_spec(open_gate.get_future().share(), 25, 1));
+    settle();  // the loop runs freely meanwhile
+    EXPECT_EQ(m.state(), JobState::slicing);
+    EXPECT_TRUE(m.loading());
+    EXPECT_EQ(m.record().total_layers, 0u) << "the layer count is known only once the model is loaded";
+    EXPECT_TRUE(channel_.sent.empty());
+    open_gate.set_value();
+    ASSERT_TRUE(print_until([&] { return m.state() == JobState::done; }));
+    EXPECT_FALSE(m.loading());
+    EXPECT_EQ(m.record().total_layers, 25u);
+    EXPECT_EQ(channel_.sent, FakePlanner::expected_program(25, 3));
+}
+
+TEST_F(JobManagerTest, AModelThatCannotBeLoadedFailsTheJobWithTheLoadersMessage) {
+    auto& m = make_manager(4);
+    JobSpec s = spec(10, 1, 1);
+    s.prepare = [](std::stop_token) -> PreparedJob {
+        throw InputError("broken.json: bodies[0].faces: expected an array");
+    };
+    m.start(std::move(s));
+    ASSERT_TRUE(print_until([&] { return m.state() == JobState::failed; }));
+    EXPECT_EQ(m.record().last_error, "broken.json: bodies[0].faces: expected an array");
+    EXPECT_FALSE(m.loading());
+    EXPECT_EQ(store_->load()->last_error, "broken.json: bodies[0].faces: expected an array");
+}
+
+TEST_F(JobManagerTest, CancelDuringALongModelLoadAnswersWithoutWaitingForTheLoad) {
+    auto& m = make_manager(4);
+    std::promise<void> open_gate;
+    m.start(slow_loading_spec(open_gate.get_future().share(), 25, 1));
+    settle();
+    bool cancelled = false;
+    m.cancel("cancelled by the user", [&](std::optional<std::string> error) { cancelled = !error; });
+    ASSERT_TRUE(print_until([&] { return cancelled; }, 2000ms)) << "cancel waited for the model load";
+    EXPECT_EQ(m.state(), JobState::cancelled);
+    EXPECT_EQ(channel_.sent, cancel_script(m.head_position(), m.park())) << "no job line was sent";
+    open_gate.set_value();  // the retired worker finishes loading, sees the stop and leaves
+    settle();
+    EXPECT_EQ(m.state(), JobState::cancelled);
+    EXPECT_EQ(channel_.sent, cancel_script(m.head_position(), m.park()));
 }
 
 TEST_F(JobManagerTest, PrintingStartsLongBeforeSlicingEnds) {
