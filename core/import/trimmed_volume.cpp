@@ -1,72 +1,123 @@
 // Volume of a trimmed body (see trimmed_volume.hpp).
+//
+// For one face, g(u, v) = ⅓ S · (Su × Sv) and D its trimmed domain (outer loop
+// counter-clockwise, holes clockwise; the whole parameter rectangle when it
+// has no trim). With G(u, v) = ∫ from u_min to u of g(s, v) ds, Green's
+// theorem gives ∬_D g du dv = ∮_∂D G dv. G is integrated knot span by knot
+// span (g is smooth inside a span), the loop integral segment by segment (the
+// loops are polylines in (u, v)); segments along u (dv = 0) cost nothing.
+// Outside the surface's parameter rectangle g counts as 0, so a loop that
+// strays past the domain edge adds nothing there.
 #include "core/import/trimmed_volume.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <vector>
 
 #include "core/nurbs/surface_eval.hpp"
-#include "core/slice/trim_region.hpp"
 
 namespace lamina {
 
 namespace {
 
-// ⅓ S · (Su × Sv) at (u, v), or 0 outside the trim.
-double integrand(const Face& face, double u, double v) {
-    if (!inside_trim(face.trim, {u, v})) return 0;
-    const SurfacePoint p = evaluate(face.surface, u, v);
-    return dot(p.point, cross(p.du, p.dv)) / 3;
+struct GaussRule {
+    std::vector<double> nodes;    // on [0, 1]
+    std::vector<double> weights;  // summing to 1
+};
+
+// Gauss-Legendre nodes by Newton's iteration on the Legendre polynomial.
+GaussRule gauss_legendre(int n) {
+    GaussRule rule;
+    constexpr double pi = 3.14159265358979323846;
+    for (int i = 1; i <= n; ++i) {
+        double x = std::cos(pi * (i - 0.25) / (n + 0.5));
+        double derivative = 1;
+        for (int iteration = 0; iteration < 100; ++iteration) {
+            double p0 = 1, p1 = x;
+            for (int k = 2; k <= n; ++k) {
+                const double p2 = ((2 * k - 1) * x * p1 - (k - 1) * p0) / k;
+                p0 = p1;
+                p1 = p2;
+            }
+            if (n == 1) p0 = 1, p1 = x;
+            derivative = n * (x * p1 - p0) / (x * x - 1);
+            const double step = p1 / derivative;
+            x -= step;
+            if (std::abs(step) < 1e-16) break;
+        }
+        rule.nodes.push_back((1 - x) / 2);
+        rule.weights.push_back(1 / ((1 - x * x) * derivative * derivative));
+    }
+    return rule;
 }
 
-// The part of the domain the trim can reach: the box of its loops.
-void integration_box(const Face& face, double& u0, double& u1, double& v0, double& v1) {
-    const NurbsSurface& s = face.surface;
-    u0 = s.u_min(), u1 = s.u_max(), v0 = s.v_min(), v1 = s.v_max();
-    if (face.trim.empty()) return;
-    double a = u1, b = u0, c = v1, d = v0;
-    for (const TrimLoop& loop : face.trim)
-        for (Vec2 p : loop) a = std::min(a, p.x), b = std::max(b, p.x), c = std::min(c, p.y), d = std::max(d, p.y);
-    u0 = std::max(u0, a), u1 = std::min(u1, b), v0 = std::max(v0, c), v1 = std::min(v1, d);
-}
+class FaceIntegral {
+public:
+    FaceIntegral(const Face& face, const GaussRule& rule) : face_(face), rule_(rule) {
+        const NurbsSurface& s = face.surface;
+        breaks_.push_back(s.u_min());
+        for (double k : s.knots_u)
+            if (k > breaks_.back() && k < s.u_max()) breaks_.push_back(k);
+        breaks_.push_back(s.u_max());
+    }
+
+    // ∮ G dv along one closed loop.
+    double loop(const TrimLoop& points) const {
+        double sum = 0;
+        for (std::size_t i = 0, n = points.size(); i < n; ++i) {
+            const Vec2 a = points[i], b = points[(i + 1) % n];
+            if (b.y == a.y) continue;
+            double segment = 0;
+            for (std::size_t k = 0; k < rule_.nodes.size(); ++k) {
+                const Vec2 p = a + (b - a) * rule_.nodes[k];
+                segment += rule_.weights[k] * antiderivative(p.x, p.y);
+            }
+            sum += segment * (b.y - a.y);
+        }
+        return sum;
+    }
+
+private:
+    double integrand(double u, double v) const {
+        const SurfacePoint p = evaluate(face_.surface, u, v);
+        return dot(p.point, cross(p.du, p.dv)) / 3;
+    }
+
+    // G(u, v) = ∫ from u_min to u of g(s, v) ds, 0 outside the v range.
+    double antiderivative(double u, double v) const {
+        const NurbsSurface& s = face_.surface;
+        if (v < s.v_min() || v > s.v_max()) return 0;
+        u = std::min(u, s.u_max());
+        double sum = 0;
+        for (std::size_t j = 0; j + 1 < breaks_.size() && breaks_[j] < u; ++j) {
+            const double lo = breaks_[j], hi = std::min(breaks_[j + 1], u);
+            double span = 0;
+            for (std::size_t k = 0; k < rule_.nodes.size(); ++k)
+                span += rule_.weights[k] * integrand(lo + (hi - lo) * rule_.nodes[k], v);
+            sum += span * (hi - lo);
+        }
+        return sum;
+    }
+
+    const Face& face_;
+    const GaussRule& rule_;
+    std::vector<double> breaks_;  // the distinct u knots of the domain
+};
 
 }  // namespace
 
-double trimmed_body_volume(const Body& body, int cells) {
-    // Two-point Gauss-Legendre nodes on [0, 1] in cells wholly inside or
-    // outside the trim; cells the trim boundary crosses are split 8 × 8.
-    const double g = 0.5 / std::sqrt(3.0);
-    const std::array<double, 2> nodes{0.5 - g, 0.5 + g};
-    constexpr int kSplit = 8;
+double trimmed_body_volume(const Body& body, int gauss_points) {
+    const GaussRule rule = gauss_legendre(std::max(gauss_points, 1));
     double volume = 0;
     for (const Face& face : body.faces) {
-        double u0, u1, v0, v1;
-        integration_box(face, u0, u1, v0, v1);
-        if (!(u1 > u0 && v1 > v0)) continue;
-        const double du = (u1 - u0) / cells, dv = (v1 - v0) / cells;
+        const FaceIntegral integral(face, rule);
         double face_sum = 0;
-        for (int i = 0; i < cells; ++i) {
-            for (int j = 0; j < cells; ++j) {
-                const double ua = u0 + i * du, va = v0 + j * dv;
-                const bool c00 = inside_trim(face.trim, {ua, va}), c10 = inside_trim(face.trim, {ua + du, va});
-                const bool c01 = inside_trim(face.trim, {ua, va + dv}), c11 = inside_trim(face.trim, {ua + du, va + dv});
-                if (c00 == c10 && c00 == c01 && c00 == c11) {
-                    if (!c00 && !face.trim.empty()) continue;
-                    double cell = 0;
-                    for (double a : nodes)
-                        for (double b : nodes) {
-                            const SurfacePoint p = evaluate(face.surface, ua + a * du, va + b * dv);
-                            cell += dot(p.point, cross(p.du, p.dv)) / 3;
-                        }
-                    face_sum += cell * du * dv / 4;
-                } else {
-                    double cell = 0;
-                    for (int a = 0; a < kSplit; ++a)
-                        for (int b = 0; b < kSplit; ++b)
-                            cell += integrand(face, ua + (a + 0.5) * du / kSplit, va + (b + 0.5) * dv / kSplit);
-                    face_sum += cell * du * dv / (kSplit * kSplit);
-                }
-            }
+        if (face.trim.empty()) {
+            const NurbsSurface& s = face.surface;
+            face_sum = integral.loop({{s.u_min(), s.v_min()}, {s.u_max(), s.v_min()},
+                                      {s.u_max(), s.v_max()}, {s.u_min(), s.v_max()}});
+        } else {
+            for (const TrimLoop& loop : face.trim) face_sum += integral.loop(loop);
         }
         volume += face.reversed ? -face_sum : face_sum;
     }

@@ -9,9 +9,11 @@
 
 namespace lamina {
 
-// Midpoint quadrature on a grid of `cells_per_face` × `cells_per_face` per
-// face (four Gauss points per cell); points outside the trim loops count for
-// nothing. Accurate to a fraction of a percent for ordinary solids.
-double trimmed_body_volume(const Body& body, int cells_per_face = 48);
+// Each face's double integral is turned by Green's theorem into an integral
+// along its trim loops (∬ g du dv = ∮ G dv with G(u, v) = ∫ g du), so the trim
+// boundary is followed exactly, never rasterised: Gauss-Legendre with
+// `gauss_points` nodes per knot span across u and per trim segment along the
+// loop. Accurate to ~1e-6 relative for ordinary solids.
+double trimmed_body_volume(const Body& body, int gauss_points = 6);
 
 }  // namespace lamina

@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/error.hpp"
@@ -200,14 +201,104 @@ private:
     std::vector<double> f_, g_;
 };
 
+// The face's (u, v) points along one edge of a wire. The edge's pcurve is
+// the first answer; but some writers (Rhino, for one) store pcurves looser
+// than their 3D edges — boxed_sphere's stray 0.06 mm from the edge they
+// trim, while the 3D edge lies on the surface within 3e-5 mm — and the
+// shared 3D edge is what makes neighbouring faces meet. So wherever the
+// pcurve's image on the surface strays from the 3D edge by more than a
+// quarter of the chord error, the 3D point is projected onto the surface
+// (started from the pcurve's point, kept on the same period of a closed
+// direction) and used instead, if it is closer.
+class EdgeTrace {
+public:
+    EdgeTrace(const Handle(Geom_Surface)& surface, double chord)
+        : surface_(surface), projector_(new ShapeAnalysis_Surface(surface)), limit_(chord / 4) {}
+
+    gp_Pnt2d uv_at(const Handle(Geom2d_Curve)& pcurve, const BRepAdaptor_Curve* curve,
+                   double t) const {
+        gp_Pnt2d uv = pcurve->Value(t);
+        if (curve == nullptr) return uv;
+        const gp_Pnt target = curve->Value(t);
+        const double off = surface_->Value(uv.X(), uv.Y()).Distance(target);
+        if (off <= limit_) return uv;
+        gp_Pnt2d projected = projector_->NextValueOfUV(uv, target, limit_ / 10, -1.0);
+        projected = same_period(projected, uv);
+        return surface_->Value(projected.X(), projected.Y()).Distance(target) < off ? projected : uv;
+    }
+
+private:
+    gp_Pnt2d same_period(gp_Pnt2d p, gp_Pnt2d near) const {
+        double u = p.X(), v = p.Y();
+        if (surface_->IsUPeriodic()) u += surface_->UPeriod() * std::round((near.X() - u) / surface_->UPeriod());
+        if (surface_->IsVPeriodic()) v += surface_->VPeriod() * std::round((near.Y() - v) / surface_->VPeriod());
+        return {u, v};
+    }
+
+    Handle(Geom_Surface) surface_;
+    Handle(ShapeAnalysis_Surface) projector_;
+    double limit_;
+};
+
+}  // namespace
+
+namespace {
+
+struct WireLoop {
+    TrimLoop points;  // in the original surface's (u, v)
+    bool outer = false;
+};
+
+// The face's wires as closed (u, v) loops of the original surface.
+std::vector<WireLoop> trace_wires(const TopoDS_Face& face, const Handle(Geom_Surface)& surface,
+                                  double chord, const std::string& where) {
+    const EdgeTrace trace(surface, chord);
+    const TopoDS_Wire outer = BRepTools::OuterWire(face);
+    std::vector<WireLoop> loops;
+    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
+        const TopoDS_Wire wire = TopoDS::Wire(w.Current());
+        WireLoop loop{{}, wire.IsSame(outer)};
+        for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) {
+            const TopoDS_Edge edge = e.Current();
+            double first, last;
+            Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
+            if (pcurve.IsNull()) throw InputError(where + ": an edge has no curve on the face");
+            std::vector<double> params = edge_parameters(edge, first, last, chord);
+            if (edge.Orientation() == TopAbs_REVERSED) std::reverse(params.begin(), params.end());
+            std::optional<BRepAdaptor_Curve> curve;
+            if (!BRep_Tool::Degenerated(edge) && BRep_Tool::IsGeometric(edge)) curve.emplace(edge);
+            for (std::size_t k = 0; k + 1 < params.size(); ++k) {  // the last point starts the next edge
+                const gp_Pnt2d uv = trace.uv_at(pcurve, curve ? &*curve : nullptr, params[k]);
+                const Vec2 q{uv.X(), uv.Y()};
+                if (loop.points.empty() || distance(loop.points.back(), q) > 1e-12) loop.points.push_back(q);
+            }
+        }
+        TrimLoop& points = loop.points;
+        if (points.size() >= 2 && distance(points.front(), points.back()) <= 1e-12) points.pop_back();
+        if (points.size() >= 3) loops.push_back(std::move(loop));
+    }
+    return loops;
+}
+
 }  // namespace
 
 Face convert_face(const TopoDS_Face& face, double chord, const std::string& where,
                   SurfaceExtent extent) {
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
     Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
     if (surface.IsNull()) throw InputError(where + ": the face has no surface");
+    const std::vector<WireLoop> wires = trace_wires(face, surface, chord, where);
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    // A loop taken from the 3D edges may reach beyond the pcurves' box (never
+    // beyond one period of a closed direction).
+    double lu0 = u0, lu1 = u1, lv0 = v0, lv1 = v1;
+    for (const WireLoop& wire : wires)
+        for (const Vec2& p : wire.points) {
+            lu0 = std::min(lu0, p.x), lu1 = std::max(lu1, p.x);
+            lv0 = std::min(lv0, p.y), lv1 = std::max(lv1, p.y);
+        }
+    if (!surface->IsUPeriodic() || lu1 - lu0 <= surface->UPeriod()) u0 = lu0, u1 = lu1;
+    if (!surface->IsVPeriodic() || lv1 - lv0 <= surface->VPeriod()) v0 = lv0, v1 = lv1;
     if (extent == SurfaceExtent::whole_surface) {
         double su0, su1, sv0, sv1;
         surface->Bounds(su0, su1, sv0, sv1);
@@ -222,31 +313,19 @@ Face convert_face(const TopoDS_Face& face, double chord, const std::string& wher
     Face out;
     out.surface = to_lamina_surface(bspline);
     out.reversed = face.Orientation() == TopAbs_REVERSED;
-
-    const TopoDS_Wire outer = BRepTools::OuterWire(face);
     std::vector<TrimLoop> holes;
-    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
-        const TopoDS_Wire wire = TopoDS::Wire(w.Current());
+    for (const WireLoop& wire : wires) {
         TrimLoop loop;
-        for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) {
-            const TopoDS_Edge edge = e.Current();
-            double first, last;
-            Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, first, last);
-            if (pcurve.IsNull()) throw InputError(where + ": an edge has no curve on the face");
-            std::vector<double> params = edge_parameters(edge, first, last, chord);
-            if (edge.Orientation() == TopAbs_REVERSED) std::reverse(params.begin(), params.end());
-            for (std::size_t k = 0; k + 1 < params.size(); ++k) {  // the last point starts the next edge
-                const gp_Pnt2d uv = parameters.map(pcurve->Value(params[k]));
-                const Vec2 q{uv.X(), uv.Y()};
-                if (loop.empty() || distance(loop.back(), q) > 1e-12) loop.push_back(q);
-            }
+        for (const Vec2& p : wire.points) {
+            const gp_Pnt2d uv = parameters.map(gp_Pnt2d(p.x, p.y));
+            const Vec2 q{uv.X(), uv.Y()};
+            if (loop.empty() || distance(loop.back(), q) > 1e-12) loop.push_back(q);
         }
         if (loop.size() >= 2 && distance(loop.front(), loop.back()) <= 1e-12) loop.pop_back();
         if (loop.size() < 3) continue;
-        const bool is_outer = wire.IsSame(outer);
         const double area = signed_area(loop);
-        if ((is_outer && area < 0) || (!is_outer && area > 0)) std::reverse(loop.begin(), loop.end());
-        if (is_outer)
+        if ((wire.outer && area < 0) || (!wire.outer && area > 0)) std::reverse(loop.begin(), loop.end());
+        if (wire.outer)
             out.trim.insert(out.trim.begin(), std::move(loop));
         else
             holes.push_back(std::move(loop));

@@ -144,14 +144,22 @@ double point_to_rings(Vec2 q, const ClipperLib::Paths& rings) {
     return best;
 }
 
-double one_way(const ClipperLib::Paths& from, const ClipperLib::Paths& to) {
-    double worst = 0;
+struct FarthestPoint {
+    double distance = 0;
+    Vec2 where;
+};
+
+FarthestPoint one_way(const ClipperLib::Paths& from, const ClipperLib::Paths& to) {
+    FarthestPoint worst;
     for (const auto& ring : from)
         for (std::size_t i = 0; i < ring.size(); ++i) {
             // Probe vertices and edge midpoints.
             const Vec2 a = to_mm(ring[i]);
             const Vec2 b = to_mm(ring[(i + 1) % ring.size()]);
-            worst = std::max({worst, point_to_rings(a, to), point_to_rings((a + b) / 2, to)});
+            for (Vec2 q : {a, (a + b) / 2}) {
+                const double d = point_to_rings(q, to);
+                if (d > worst.distance) worst = {d, q};
+            }
         }
     return worst;
 }
@@ -195,8 +203,11 @@ TEST_P(CadSection, RegionsAgreeWithOpenCascadeAtTenHeights) {
         }
         EXPECT_EQ(lamina.size(), exact.size()) << "loops";
         if (lamina.empty() || exact.empty()) continue;
-        const double hausdorff = std::max(one_way(lamina, exact), one_way(exact, lamina));
-        EXPECT_LE(hausdorff, c.tolerance) << "symmetric Hausdorff";
+        const FarthestPoint from_lamina = one_way(lamina, exact), from_exact = one_way(exact, lamina);
+        const FarthestPoint& far = from_lamina.distance > from_exact.distance ? from_lamina : from_exact;
+        EXPECT_LE(far.distance, c.tolerance)
+            << "symmetric Hausdorff, farthest at (" << far.where.x << ", " << far.where.y << ") on "
+            << (&far == &from_lamina ? "Lamina's" : "the exact") << " boundary";
         EXPECT_NEAR(area(lamina), area(exact), 2 * c.tolerance * perimeter(exact)) << "area";
     }
 }
