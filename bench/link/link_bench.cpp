@@ -49,7 +49,23 @@ StreamResult stream_through_mock(const lamina::MockOptions& mock_options, int wi
     link::LinkOptions options;
     options.engine.flow.max_lines = window;
     options.engine.ping_pong = window == 1;
-    auto printer = std::make_unique<link::PrinterLink>(io, options);
+    link::LinkCallbacks callbacks;
+    if (std::getenv("LAMINA_LINK_DEBUG")) {  // the link's log on stderr, to see why a case stalls
+        const auto t0 = std::chrono::steady_clock::now();
+        callbacks.log = [t0](const std::string& message) {
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::fprintf(stderr, "link %8.1f ms: %s\n", ms, message.c_str());
+        };
+        callbacks.reply_line = [t0](const std::string& line) {
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::fprintf(stderr, "link %8.1f ms: < %s\n", ms, line.c_str());
+        };
+        callbacks.line_sent = [t0](long long n, bool replay) {
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::fprintf(stderr, "link %8.1f ms: > N%lld%s\n", ms, n, replay ? " (replay)" : "");
+        };
+    }
+    auto printer = std::make_unique<link::PrinterLink>(io, options, callbacks);
     std::thread thread([&] { io.run(); });
     link::VectorLineSource source(lines);
     std::promise<StreamResult> done;

@@ -448,12 +448,13 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
         return;
     }
     long long n = requested;
-    // The printer still counts in the old numbering: the M110 was lost.
-    if (renumbered_from_ && n == *renumbered_from_ && history_.contains(0) &&
-        (n > highest_sent_ + 1 || last_acknowledged_n_ <= 0)) {
-        n = 0;
-    }
-    if (!plausible_request(n, requested)) return;
+    // While the renumbering is unproven only the M110 and probes are out:
+    // whatever the printer asks for (its old counter if the M110 was lost,
+    // even one a trailing line of the last stream left behind, or a garbled
+    // number), replaying from the M110 is right and cannot run a job line twice.
+    const bool renumbering_unproven = renumbered_from_ && history_.contains(0);
+    if (renumbering_unproven) n = 0;
+    if (!renumbering_unproven && !plausible_request(n, requested)) return;
     if (!replayable(n)) {
         const std::string held = history_.size() == 0 ? std::string("nothing")
                                                       : std::to_string(history_.oldest()) + ".." +
@@ -505,8 +506,7 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
 bool DeliveryEngine::plausible_request(long long n, long long requested) {
     const long long slack = window_.limits().max_lines + kQuietProbes + 2;
     const long long lowest = std::max(1LL, last_acknowledged_n_ + 1 - slack);
-    const bool renumbering = n != requested;  // the old counter: the M110 was lost
-    if (renumbering || (n >= lowest && n <= highest_sent_ + 1)) {
+    if (n >= lowest && n <= highest_sent_ + 1) {
         implausible_request_.reset();
         implausible_repeats_ = 0;
         return true;

@@ -62,7 +62,7 @@ void MarlinFirmware::begin_next(double now) {
     Execution execution;
     execution.command = command;
     execution.word = command_word(command.text);
-    execution.next_keepalive = now + keepalive_interval_s;
+    execution.next_keepalive = now + keepalive_interval_s * config_.report_interval_scale;
     if (line_dice_.chance(config_.faults.busy)) {
         log_fault("busy", command.n ? *command.n : last_n_);
         execution.busy_until = now + busy_fault_s;
@@ -106,7 +106,7 @@ void MarlinFirmware::begin_command(Execution& e, double now) {
         e.send_ok = false;
         send_ok("ok " + heaters_.report(), e.command.n);
     } else if (w == "M155") {
-        autoreport_interval_ = std::max(0.0, words.get('S', 0));
+        autoreport_interval_ = std::max(0.0, words.get('S', 0)) * config_.report_interval_scale;
         next_autoreport_ = now + autoreport_interval_;
     } else if (w == "M110") {
         if (words.has('N')) last_n_ = static_cast<long long>(words.get('N', 0));
@@ -177,7 +177,7 @@ void MarlinFirmware::keepalive(Execution& e, double now) {
         return;  // M109/M190 report temperatures instead
     while (now >= e.next_keepalive) {
         send("echo:busy: processing");
-        e.next_keepalive += keepalive_interval_s;
+        e.next_keepalive += keepalive_interval_s * config_.report_interval_scale;
     }
 }
 

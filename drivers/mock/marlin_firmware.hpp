@@ -30,6 +30,11 @@ struct FirmwareConfig {
     int command_ring = 4;               // BUFSIZE, the executing command included
     int planner_moves = 16;             // BLOCK_BUFFER_SIZE
     bool advanced_ok = false;
+    // Simulated seconds per second on the wire (the mock's speed factor).
+    // Reports the host sees at intervals (M155 autoreport, busy keepalive)
+    // keep their real-time spacing: accelerated motion must not also flood
+    // the serial line, which runs in real time at the emulated baud rate.
+    double report_interval_scale = 1;
     FaultSpec faults;
 };
 

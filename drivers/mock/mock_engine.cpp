@@ -26,6 +26,7 @@ FirmwareConfig firmware_config(const MockOptions& options, const FaultSpec& faul
     config.command_ring = std::max(1, options.command_ring);
     config.planner_moves = std::max(1, options.planner_moves);
     config.advanced_ok = options.advanced_ok;
+    config.report_interval_scale = options.speed_factor;
     config.faults = faults;
     return config;
 }

@@ -32,6 +32,7 @@ namespace lamina {
 struct MockOptions {
     unsigned baud = 115200;   // emulated wire rate (10 bits per byte), both directions
     double speed_factor = 1;  // motion, dwell, heating and busy timing run this much faster
+                              // (periodic reports keep their real-time spacing)
     std::string faults;       // fault spec, e.g. "seed=7,rx_flip=0.02" (see fault_spec.hpp)
     std::size_t rx_buffer_bytes = 128;  // Marlin RX_BUFFER_SIZE: bytes beyond it are dropped
     int command_ring = 4;               // Marlin BUFSIZE

@@ -430,6 +430,7 @@ TEST(DeliveryEngine, ARequestForALineNeverSentIsOutsideTheHistory) {
     Harness h(window_of(3));
     ListSource source(moves(10));
     h.engine.start(source, h.now);
+    h.reply("ok");  // M110
     h.reply("Resend: 50");
     EXPECT_FALSE(h.failure);
     h.reply("Error:Line Number is not Last Line Number+1, Last Line: 49");
@@ -666,6 +667,26 @@ TEST(DeliveryEngine, ALostRenumberingIsReplayed) {
     h.reply("ok");
     EXPECT_FALSE(h.failure);
     EXPECT_EQ(h.times_sent(0), 3);  // twice in the first stream's numbering? no: once there, twice here
+}
+
+// The last stream's trailing barrier was refused, so the printer wants 8
+// while the link's counter is at 9: until the M110 is answered, any request
+// replays from it (only the M110 and probes are out, so nothing runs twice).
+TEST(DeliveryEngine, WhileTheRenumberingIsUnprovenAnyRequestReplaysTheM110) {
+    Harness h(window_of(3));
+    ListSource first(moves(8));
+    h.engine.start(first, h.now);
+    while (h.engine.state() != StreamState::idle) h.reply("ok");
+    ListSource source(moves(4));
+    const std::size_t mark = h.wire.size();
+    h.engine.start(source, h.now);
+    h.reply("Error:checksum mismatch, Last Line: 7");
+    h.reply("Resend: 8");
+    h.reply("ok");
+    EXPECT_FALSE(h.failure);
+    EXPECT_EQ(h.sent_since(mark), (std::vector<std::string>{"N0 M110 N0*125\n", "N0 M110 N0*125\n"}));
+    h.reply("ok");  // the replayed M110: job lines follow (one at a time after a resend)
+    EXPECT_EQ(h.wire.back(), encode_line(1, "G1 X1") + "\n");
 }
 
 TEST(DeliveryEngine, NumbersPastSixteenBitsStayConsecutive) {
