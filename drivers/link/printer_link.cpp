@@ -20,12 +20,13 @@ PrinterLink::PrinterLink(asio::io_context& io, LinkOptions options, LinkCallback
                   log("reply longer than " + std::to_string(kMaxReplyLineBytes) +
                       " bytes skipped: " + std::string(prefix) + "…");
               }),
-      tick_timer_(io), start_timer_(io) {}
+      tick_timer_(io), start_timer_(io), reconnect_timer_(io), backoff_(options_.reconnect) {}
 
 PrinterLink::~PrinterLink() {
     *alive_ = false;
     tick_timer_.cancel();
     start_timer_.cancel();
+    reconnect_timer_.cancel();
     if (transport_) transport_->close();
 }
 
@@ -90,7 +91,22 @@ void PrinterLink::change_connection(ConnectionEvent event) {
 
 // ---- connecting -----------------------------------------------------------
 
+void PrinterLink::connect(TransportOpener opener, ConnectDone done) {
+    opener_ = std::move(opener);
+    std::unique_ptr<Transport> transport;
+    try {
+        transport = opener_();
+    } catch (const std::exception& error) {
+        change_connection(ConnectionEvent::open_requested);
+        change_connection(ConnectionEvent::fault);
+        done(error.what());
+        return;
+    }
+    connect(std::move(transport), std::move(done));
+}
+
 void PrinterLink::connect(std::unique_ptr<Transport> transport, ConnectDone done) {
+    user_closed_ = false;
     change_connection(ConnectionEvent::open_requested);
     transport_ = std::move(transport);
     connect_done_ = std::move(done);
@@ -197,6 +213,43 @@ void PrinterLink::on_transport_closed(const std::string& reason) {
     change_connection(ConnectionEvent::fault);
     finish_connect(reason);
     reschedule();
+    if (opener_ && options_.reconnect.enabled && !user_closed_) schedule_reconnect("port vanished: " + reason);
+}
+
+// ---- reconnecting ---------------------------------------------------------
+
+void PrinterLink::schedule_reconnect(const std::string& why) {
+    if (reconnect_pending_ || user_closed_) return;
+    reconnect_pending_ = true;
+    const auto delay = backoff_.next_delay();
+    log("reconnect attempt " + std::to_string(backoff_.attempts()) + " in " + std::to_string(delay.count()) +
+        " ms (" + why + ")");
+    if (callbacks_.reconnect_scheduled) callbacks_.reconnect_scheduled(backoff_.attempts(), delay, why);
+    reconnect_timer_.expires_after(delay);
+    reconnect_timer_.async_wait([this, alive = alive_](const std::error_code& ec) {
+        if (!ec && *alive) attempt_reconnect();
+    });
+}
+
+void PrinterLink::attempt_reconnect() {
+    reconnect_pending_ = false;
+    if (user_closed_ || connection_ != ConnectionState::faulted) return;
+    std::unique_ptr<Transport> transport;
+    try {
+        transport = opener_();
+    } catch (const std::exception& error) {
+        schedule_reconnect(error.what());
+        return;
+    }
+    connect(std::move(transport), [this](const std::string& error) {
+        if (!error.empty()) {  // the handshake failed (a vanish then schedules on its own)
+            schedule_reconnect("handshake failed: " + error);
+            return;
+        }
+        backoff_.reset();
+        log("reconnected");
+        if (callbacks_.reconnected) callbacks_.reconnected();
+    });
 }
 
 // ---- streams --------------------------------------------------------------
@@ -297,6 +350,9 @@ void PrinterLink::emergency_stop() {
 }
 
 void PrinterLink::disconnect() {
+    user_closed_ = true;
+    reconnect_timer_.cancel();
+    reconnect_pending_ = false;
     engine_.fail("disconnected");
     start_timer_.cancel();
     tick_timer_.cancel();

@@ -24,6 +24,7 @@
 #include "drivers/link/delivery_engine.hpp"
 #include "drivers/link/line_reader.hpp"
 #include "drivers/link/line_sources.hpp"
+#include "drivers/link/reconnect_backoff.hpp"
 #include "drivers/transport/transport.hpp"
 
 namespace lamina::link {
@@ -38,6 +39,9 @@ struct LinkOptions {
     bool enable_autoreport = true;
     int autoreport_interval_s = 2;  // M155 S2
     int handshake_attempts = 3;     // resets during the handshake before giving up
+    // After the port vanished (USB unplug): reopen it through the opener
+    // given to connect(), with exponential back-off. A job is never resumed.
+    ReconnectOptions reconnect;
 };
 
 struct LinkCallbacks {
@@ -51,7 +55,15 @@ struct LinkCallbacks {
     std::function<void(const StreamFailure&)> failed;
     std::function<void(const std::string& line)> reply_line;  // every line the printer sent
     std::function<void(const std::string& message)> log;
+    // Reconnecting: attempt number, the wait before it, and why (the port
+    // vanished, or why the previous attempt failed); then success.
+    std::function<void(int attempt, std::chrono::milliseconds delay, const std::string& why)> reconnect_scheduled;
+    std::function<void()> reconnected;
 };
+
+// Opens the printer's port (the same path, or the port that now carries the
+// same USB serial number); throws (TransportError) when it is not there.
+using TransportOpener = std::function<std::unique_ptr<Transport>()>;
 
 struct ScriptResult {
     std::optional<StreamFailure> failure;  // nullopt: every line acknowledged
@@ -71,6 +83,9 @@ public:
 
     // Takes the open transport, handshakes, calls `done` once ready or failed.
     void connect(std::unique_ptr<Transport> transport, ConnectDone done);
+    // Opens through `opener` and connects; keeps the opener to reconnect with
+    // back-off if the port vanishes later (LinkOptions::reconnect).
+    void connect(TransportOpener opener, ConnectDone done);
     // Streams a job (renumbered from N1). `source` must outlive the stream.
     // Refused (done called with a failure) unless the link is ready and idle.
     void stream(LineSource& source, StreamDone done);
@@ -104,6 +119,8 @@ private:
     void begin_handshake();
     void handshake_step(const std::optional<StreamFailure>& failure);
     void finish_connect(const std::string& error);
+    void schedule_reconnect(const std::string& why);
+    void attempt_reconnect();
     void run_script(std::vector<std::string> lines, Activity activity, StreamDone done);
     void reschedule();
     void log(const std::string& message);
@@ -115,6 +132,11 @@ private:
     LineReader reader_;
     asio::steady_timer tick_timer_;
     asio::steady_timer start_timer_;
+    asio::steady_timer reconnect_timer_;
+    TransportOpener opener_;
+    ReconnectBackoff backoff_;
+    bool reconnect_pending_ = false;
+    bool user_closed_ = false;
     std::unique_ptr<Transport> transport_;
     ConnectionState connection_ = ConnectionState::closed;
     PrinterCapabilities capabilities_;
