@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "daemon/common/file_io.hpp"
 
 namespace lamina {
@@ -76,6 +78,45 @@ TEST(DaemonConfig, AMissingFileIsAConfigErrorWithThePath) {
     } catch (const ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/lamina.json"), std::string::npos);
     }
+}
+
+// config/schema/lamina.schema.json documents exactly the keys the loader
+// reads: a file made of every documented key at its documented default
+// parses to the built-in defaults, and the loader refuses anything else.
+nlohmann::json defaults_of(const nlohmann::json& properties) {
+    nlohmann::json object = nlohmann::json::object();
+    for (const auto& [key, property] : properties.items())
+        object[key] = property.contains("properties") ? defaults_of(property.at("properties")) : property.at("default");
+    return object;
+}
+
+TEST(DaemonConfig, TheSchemaDocumentsEveryKeyWithTheLoadersDefault) {
+    auto schema = nlohmann::json::parse(read_file(LAMINA_SOURCE_DIR "/config/schema/lamina.schema.json"));
+    nlohmann::json file = defaults_of(schema.at("properties"));
+    DaemonConfig documented = parse_daemon_config(file.dump(), "lamina.json", "/etc/lamina");
+    DaemonConfig built_in = parse_daemon_config("{}", "lamina.json", "/etc/lamina");
+    EXPECT_EQ(documented.printer.port, built_in.printer.port);
+    EXPECT_EQ(documented.printer.baud, built_in.printer.baud);
+    EXPECT_EQ(documented.printer.profile, built_in.printer.profile);
+    EXPECT_EQ(documented.printer.material, built_in.printer.material);
+    EXPECT_EQ(documented.printer.window, built_in.printer.window);
+    EXPECT_EQ(documented.printer.mock.speed_factor, built_in.printer.mock.speed_factor);
+    EXPECT_EQ(documented.printer.mock.faults, built_in.printer.mock.faults);
+    EXPECT_EQ(documented.socket, built_in.socket);
+    EXPECT_EQ(documented.models_dir, built_in.models_dir);
+    EXPECT_EQ(documented.state_dir, built_in.state_dir);
+    EXPECT_EQ(documented.lookahead_layers, built_in.lookahead_layers);
+    EXPECT_EQ(documented.log_level, built_in.log_level);
+    EXPECT_EQ(documented.max_request_bytes, built_in.max_request_bytes);
+    // Nothing the schema leaves out is accepted.
+    file["printer"]["undocumented"] = 1;
+    EXPECT_THROW(parse_daemon_config(file.dump(), "lamina.json", "/etc/lamina"), ConfigError);
+}
+
+TEST(DaemonConfig, TheSchemaStatesTheEffectiveLookaheadRule) {
+    auto schema = nlohmann::json::parse(read_file(LAMINA_SOURCE_DIR "/config/schema/lamina.schema.json"));
+    std::string text = schema.at("properties").at("lookahead_layers").at("description");
+    EXPECT_NE(text.find("max(lookahead_layers, k + 2)"), std::string::npos) << text;
 }
 
 }  // namespace
