@@ -307,9 +307,12 @@ INSTANTIATE_TEST_SUITE_P(ExampleSolids, StepRoundTripLayers, ::testing::ValuesIn
 // the cone's apex and its trimmed planar base (z = 0: no region at all) and
 // the cylinder's top line — its seam — (z = 20: no touch; z = 19.9: the
 // 2.8 mm band becomes an open contour and no region) are lost. The hollow
-// sphere's inner (reversed) face is trimmed away entirely: its trimmed
-// volume is 0, the import warns that the solid's faces bound 33,510 mm³, not
-// OpenCASCADE's 19,373, and the void is missing from every layer.
+// sphere's inner face (the void's shell, rightly REVERSED in the file) is
+// taken by import_cad_file for a face "OpenCASCADE turned against the file's
+// face sense" (the check counts faces per solid, not per shell) and trimmed
+// to the other side of its loop — a loop that covers its whole domain — so
+// the face becomes empty: the solid's faces bound 33,645 mm³, not
+// OpenCASCADE's 19,373 (warned), and the void is missing from every layer.
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, StepRoundTripImport, ::testing::ValuesIn(round_trips({"hollow_sphere"})),
                          trip_name);
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, StepRoundTripLayers,
