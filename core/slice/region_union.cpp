@@ -5,6 +5,7 @@
 #include <polyclipping/clipper.hpp>
 
 #include "core/slice/contour_chains.hpp"
+#include "core/slice/shared_boundary.hpp"
 
 namespace lamina {
 namespace {
@@ -81,11 +82,28 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
     for (const Ring& ring : loops)
         if (ring.size() >= 3) subject.push_back(to_path(ring, false));
     ClipperLib::Paths planar;
-    for (const Ring& ring : planar_outlines)
-        if (ring.size() >= 3) planar.push_back(to_path(ring, true));
+    std::vector<Ring> planar_ccw;
+    for (const Ring& ring : planar_outlines) {
+        if (ring.size() < 3) continue;
+        planar.push_back(to_path(ring, true));
+        planar_ccw.push_back(signed_area(ring) < 0 ? Ring(ring.rbegin(), ring.rend()) : ring);
+    }
+    // Loops that share a piece of boundary (touching bodies) are joined by
+    // strips over it: Clipper does not reliably unite polygons that only touch.
+    std::vector<const Ring*> rings;
+    for (const Ring& ring : loops)
+        if (ring.size() >= 3) rings.push_back(&ring);
+    for (const Ring& ring : planar_ccw) rings.push_back(&ring);
+    // Within a thousandth of the sliver width (τ/10⁴ in the slicer: rounding,
+    // not a gap) along 20 sliver widths (2τ): a point tangency between curves
+    // of relative radius below (2τ)² / (8τ/10⁴) = 5000τ never qualifies.
+    const SharedBoundaryRule shared{min_hole_width_mm / 1000, 20 * min_hole_width_mm};
+    ClipperLib::Paths strips;
+    for (const Ring& strip : shared_boundary_strips(rings, shared)) strips.push_back(to_path(strip, true));
     ClipperLib::Clipper clipper;
     clipper.AddPaths(subject, ClipperLib::ptSubject, true);
     clipper.AddPaths(planar, ClipperLib::ptClip, true);
+    clipper.AddPaths(strips, ClipperLib::ptClip, true);
     ClipperLib::PolyTree tree;
     clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     std::vector<Region> regions;

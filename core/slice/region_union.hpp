@@ -4,8 +4,11 @@
 // apart). Overlapping and touching bodies merge; a clockwise loop (a void)
 // becomes a hole; results without area are dropped, and so are holes whose
 // mean width (2·area / perimeter) is below `min_hole_width_mm`: the slivers
-// left where trimmed faces of a CAD model meet with gaps far below τ. A
-// region is planar when an in-plane outline lies inside it.
+// left where trimmed faces of a CAD model meet with gaps far below τ. Loops
+// that share a piece of boundary longer than 20 × that width, within a
+// thousandth of it (touching bodies), merge (shared_boundary.hpp); loops that
+// touch at a point do not. A region is planar when an in-plane outline lies
+// inside it.
 #pragma once
 
 #include <vector>

@@ -50,7 +50,11 @@ std::vector<Loop> occt_section(const TopoDS_Shape& solid, double z, double chord
     BRepAlgoAPI_Section section(solid, gp_Pln(gp_Pnt(0, 0, z), gp::DZ()), Standard_False);
     section.SetNonDestructive(Standard_True);
     section.ComputePCurveOn1(Standard_False);
-    section.Approximation(Standard_True);
+    // The intersection lines as OpenCASCADE walks them (points exactly on the
+    // face and the plane): its B-spline approximation of them can fail, e.g.
+    // on boxed_sphere's corner blend at z = -3.52 it is a straight chord
+    // 0.03 mm off the true curve.
+    section.Approximation(Standard_False);
     section.Build();
     Handle(TopTools_HSequenceOfShape) edges = new TopTools_HSequenceOfShape;
     for (TopExp_Explorer e(section.Shape(), TopAbs_EDGE); e.More(); e.Next()) edges->Append(e.Current());
