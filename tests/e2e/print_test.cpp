@@ -1,7 +1,8 @@
 // End to end through real processes and the pty (issue 6, "Tests that must
 // exist"): lamina mock-printer, laminad and laminactl. A small sphere (r 5 mm,
-// 50 layers) keeps each print to seconds; the oracle is the G-code the core
-// pipeline writes for the same model and profile, computed here in-process.
+// 50 layers) keeps each print to seconds; the oracle is the G-code that the
+// `lamina` executable writes for the same model, profile and material
+// (`lamina slice MODEL -o FILE.gcode`), without its comments and blank lines.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -12,7 +13,7 @@
 #include "core/model/model_json.hpp"
 #include "core/nurbs/builders.hpp"
 #include "daemon/common/file_io.hpp"
-#include "daemon/job/core_job_parts.hpp"
+#include "tests/e2e/support/gcode_program.hpp"
 #include "tests/e2e/support/stack.hpp"
 
 namespace lamina::e2e {
@@ -34,21 +35,11 @@ PrintSettings generic_settings() {
     return merge_settings(p, m, {});
 }
 
-// The lines the daemon must stream: the core pipeline's G-code without comments.
-std::vector<std::string> expected_program(const std::string& model_json) {
-    Model model = parse_model_json(model_json, "sphere.json");
-    CoreJobParts parts = make_core_job(model, generic_settings(), 0.02);
-    std::vector<std::string> all = parts.planner->start_gcode();
-    for (std::size_t i = 0; i < parts.source->layer_count(); ++i) {
-        auto lines = parts.planner->push_layer(parts.source->slice(i));
-        all.insert(all.end(), lines.begin(), lines.end());
-    }
-    auto rest = parts.planner->finish();
-    all.insert(all.end(), rest.begin(), rest.end());
-    std::vector<std::string> sendable;
-    for (auto& l : all)
-        if (!l.empty() && l.front() != ';') sendable.push_back(l);
-    return sendable;
+// The lines the daemon must stream for a model of the stack's models folder:
+// what `lamina slice` writes with the stack's profile and material.
+std::vector<std::string> expected_program(const Stack& stack, const std::string& model_name) {
+    return lamina_slice_program((stack.dir() / "models" / model_name).string(),
+                                (stack.dir() / (model_name + ".gcode")).string(), "generic-i3", "pla");
 }
 
 // The job's commands in the mock's log: after the stream's `M110`, probes removed.
@@ -75,19 +66,24 @@ TEST(EndToEnd, AFullPrintExecutesExactlyTheGcodeOfTheModel) {
     ASSERT_TRUE(started.contains("result")) << started.dump() << stack.daemon_log();
     json status = stack.wait_for_job(finished);
     ASSERT_EQ(status.value("state", ""), "done") << status.dump() << stack.daemon_log();
-    std::vector<std::string> expected = expected_program(model);
+    std::vector<std::string> expected = expected_program(stack, "sphere.json");
+    ASSERT_GT(expected.size(), 100u);
     std::vector<std::string> executed = job_commands(stack.executed_commands());
     EXPECT_EQ(executed.size(), expected.size());
-    EXPECT_TRUE(executed == expected) << "the mock's execution log differs from the G-code";
+    auto mismatch = std::mismatch(executed.begin(), executed.end(), expected.begin(), expected.end());
+    EXPECT_TRUE(executed == expected) << "the mock's execution log differs from lamina slice's G-code at command "
+                                      << (mismatch.first - executed.begin()) << ": executed '"
+                                      << (mismatch.first == executed.end() ? "(end)" : *mismatch.first) << "', G-code '"
+                                      << (mismatch.second == expected.end() ? "(end)" : *mismatch.second) << "'";
     EXPECT_EQ(status.value("lines_acknowledged", 0LL), static_cast<long long>(expected.size()));
 }
 
-TEST(EndToEnd, PrintingStartsBeforeSlicingFinishesAndStaysWithinTheLookahead) {
+TEST(EndToEnd, PrintingStartsBeforeSlicingFinishesAndStaysWithinTheEffectiveLookahead) {
     StackOptions options;
     options.mock_speed = 20;
-    // Larger than the planner's own window (skins: top_layers) plus one
-    // waiting batch, so the configured budget is the binding bound.
-    options.lookahead_layers = 8;
+    // Below what the skins need (top_layers + 2): the daemon raises it and
+    // says so in job.status.
+    options.lookahead_layers = 2;
     Stack stack(options);
     stack.add_model("sphere.json", sphere_model(8));
     stack.start_daemon();
@@ -96,6 +92,9 @@ TEST(EndToEnd, PrintingStartsBeforeSlicingFinishesAndStaysWithinTheLookahead) {
     EXPECT_GT(first.value("lines_acknowledged", 0LL), 0);
     EXPECT_LT(first.value("layers_sliced", 0LL), first.value("total_layers", 0LL))
         << "the first line was acknowledged only after slicing ended";
+    const int effective = first.value("effective_lookahead_layers", 0);
+    EXPECT_EQ(first.value("lookahead_layers", 0), 2);
+    EXPECT_EQ(effective, std::max(2, generic_settings().top_layers + 2));
     long long max_ahead = 0;
     json status = first;
     while (!finished(status)) {
@@ -104,7 +103,8 @@ TEST(EndToEnd, PrintingStartsBeforeSlicingFinishesAndStaysWithinTheLookahead) {
         status = stack.call("job.status").value("result", json());
     }
     EXPECT_EQ(status.value("state", ""), "done") << stack.daemon_log();
-    EXPECT_LE(max_ahead, 8) << "the worker ran further ahead than lookahead_layers";
+    EXPECT_LE(max_ahead, effective) << "the worker ran further ahead than the effective look-ahead";
+    EXPECT_GE(max_ahead, effective - 1) << "the look-ahead should be used (the printer is the slower one)";
 }
 
 TEST(EndToEnd, PauseParksAndResumeContinuesThenCancelTurnsTheHeatersOff) {
@@ -156,14 +156,14 @@ TEST(EndToEnd, WithOnePercentCorruptionBothWaysThePrintStillMatchesTheGcode) {
     StackOptions options;
     options.faults = "seed=11,rx_flip=0.01,tx_flip=0.01";
     Stack stack(options);
-    std::string model = sphere_model(4);
-    stack.add_model("sphere.json", model);
+    stack.add_model("sphere.json", sphere_model(4));
     stack.start_daemon();
     ASSERT_TRUE(stack.call("job.start", {{"file", "sphere.json"}}).contains("result"));
     json status = stack.wait_for_job(finished, 300s);
     ASSERT_EQ(status.value("state", ""), "done") << status.dump() << stack.daemon_log();
     EXPECT_GT(status.value("resends", 0LL), 0) << "1% corruption should have caused resends";
-    EXPECT_TRUE(job_commands(stack.executed_commands()) == expected_program(model));
+    EXPECT_TRUE(job_commands(stack.executed_commands()) == expected_program(stack, "sphere.json"))
+        << "the mock's execution log differs from lamina slice's G-code";
 }
 
 TEST(EndToEnd, APrinterResetMidPrintFailsTheJobWithTheReasonAndTheLayer) {
@@ -215,6 +215,56 @@ TEST(EndToEnd, SigtermDuringAPrintCancelsItSafelyAndRecordsIt) {
     json record = json::parse(read_file((stack.dir() / "state" / "last-job.json").string()));
     EXPECT_EQ(record.value("state", ""), "cancelled");
     EXPECT_NE(record.value("last_error", "").find("SIGTERM"), std::string::npos);
+}
+
+TEST(EndToEnd, AModelThatCannotBeLoadedFailsTheJobWithTheLoadersMessage) {
+    Stack stack;
+    stack.add_model("broken.json", "{\"format\": \"lamina-nurbs\", \"bodies\": [{\"faces\": 3}]}");
+    stack.start_daemon();
+    json started = stack.call("job.start", {{"file", "broken.json"}});
+    ASSERT_TRUE(started.contains("result")) << "job.start answers at once; the worker loads the model";
+    json status = stack.wait_for_job(finished, 20s);
+    EXPECT_EQ(status.value("state", ""), "failed");
+    // The loader's own message, as model.inspect reports it (−32003).
+    json inspected = stack.call("model.inspect", {{"file", "broken.json"}});
+    ASSERT_TRUE(inspected.contains("error")) << inspected.dump();
+    EXPECT_EQ(status.value("last_error", ""), inspected.at("error").value("message", "")) << status.dump();
+    EXPECT_NE(status.value("last_error", "").find("broken.json"), std::string::npos) << status.dump();
+    EXPECT_EQ(status.value("lines_acknowledged", -1LL), 0);
+}
+
+// A model that takes a second or more to load (a sphere of radius 30 mm: its
+// patch index holds some 80,000 tiny patches) must not stall the socket:
+// job.start answers at once and job.status keeps answering while the worker
+// loads it.
+TEST(EndToEnd, TheSocketKeepsAnsweringWhileABigModelIsLoading) {
+    Stack stack;
+    Model big;
+    big.bodies.push_back(make_sphere(Vec3{0, 0, 30}, 30, "big"));
+    stack.add_model("big.json", write_model_json(big));
+    stack.start_daemon();
+    auto t0 = std::chrono::steady_clock::now();
+    json started = stack.call("job.start", {{"file", "big.json"}});
+    auto start_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_TRUE(started.contains("result")) << started.dump();
+    EXPECT_LT(start_ms, 500) << "job.start waited for the model";
+    int answered_while_loading = 0;
+    double slowest_ms = 0;
+    for (int i = 0; i < 400; ++i) {
+        auto before = std::chrono::steady_clock::now();
+        json status = stack.call("job.status").at("result");
+        slowest_ms = std::max(slowest_ms,
+                              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - before).count());
+        if (!status.value("loading", false)) break;
+        EXPECT_EQ(status.value("state", ""), "slicing");
+        EXPECT_EQ(status.value("total_layers", -1LL), 0);
+        ++answered_while_loading;
+        std::this_thread::sleep_for(10ms);
+    }
+    EXPECT_GE(answered_while_loading, 5) << "the model loaded too quickly to show the loading phase";
+    EXPECT_LT(slowest_ms, 250) << "a job.status call waited for the model load";
+    json cancelled = stack.call("job.cancel");
+    EXPECT_EQ(cancelled.at("result").value("state", ""), "cancelled") << cancelled.dump();
 }
 
 }  // namespace

@@ -56,7 +56,8 @@ TEST_F(DaemonSocket, EachApplicationErrorHasItsCode) {
     EXPECT_EQ(stack_->call("job.pause").at("error").at("message"), "cannot pause: not printing");
     EXPECT_EQ(code(stack_->call("files.delete", {{"name", "missing.json"}})), -32002);
     EXPECT_EQ(code(stack_->call("model.inspect", {{"file", "broken.json"}})), -32003);
-    EXPECT_EQ(code(stack_->call("job.start", {{"file", "broken.json"}})), -32003);
+    // job.start does not load the model (the job's worker does, and a model it
+    // cannot load fails the job: print_test.cpp), so −32003 comes from model.inspect.
     EXPECT_EQ(code(stack_->call("job.start", {{"file", "box.json"}})), -32004) << "no printer is connected";
     EXPECT_EQ(code(stack_->call("printer.gcode", {{"script", {"M105"}}})), -32004);
     EXPECT_EQ(code(stack_->call("files.upload", {{"name", "../escape.json"}, {"offset", 0}, {"data", ""}, {"final", true}})),

@@ -101,6 +101,14 @@ int Process::wait(std::chrono::milliseconds timeout) {
 
 std::string binary(const std::string& relative) { return (fs::path(LAMINA_BINARY_DIR) / relative).string(); }
 
+long long peak_memory_kib(pid_t pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stoll(line.substr(6));
+    throw std::runtime_error("no VmHWM for process " + std::to_string(pid));
+}
+
 RunResult run(const std::vector<std::string>& argv) {
     fs::path dir = fs::temp_directory_path();
     std::string tag = std::to_string(::getpid()) + "-" + std::to_string(std::rand());
@@ -129,7 +137,8 @@ Stack::Stack(StackOptions options) : options_(std::move(options)) {
     fs::create_directories(dir_ / "state");
     if (options_.with_mock) {
         std::vector<std::string> argv{binary("daemon/cli/lamina"), "mock-printer", "--log", (dir_ / "mock.jsonl").string(),
-                                      "--speed", std::to_string(options_.mock_speed), "--baud", "1000000"};
+                                      "--speed", std::to_string(options_.mock_speed), "--baud",
+                                      std::to_string(options_.mock_baud)};
         if (!options_.faults.empty()) {
             argv.push_back("--faults");
             argv.push_back(options_.faults);

@@ -38,6 +38,10 @@ private:
 
 std::string binary(const std::string& relative);  // LAMINA_BINARY_DIR/relative
 
+// A running process's peak resident memory (VmHWM of /proc/<pid>/status), in
+// KiB; throws std::runtime_error when it cannot be read.
+long long peak_memory_kib(pid_t pid);
+
 struct RunResult {
     int status = -1;
     std::string out, err;
@@ -47,6 +51,7 @@ RunResult run(const std::vector<std::string>& argv);
 struct StackOptions {
     std::string faults;
     double mock_speed = 200;
+    unsigned mock_baud = 1000000;  // the mock's emulated wire rate
     int lookahead_layers = 4;
     bool with_mock = true;
     std::string port;  // overrides the mock's pty path
@@ -71,6 +76,7 @@ public:
 
     void add_model(const std::string& name, const std::string& json_text);
     const std::filesystem::path& dir() const { return dir_; }
+    pid_t daemon_pid() const { return daemon_.pid(); }
     std::string socket() const { return (dir_ / "control.sock").string(); }
     std::string daemon_log() const;
 
