@@ -42,13 +42,16 @@ std::vector<std::string> expected_program(const Stack& stack, const std::string&
                                 (stack.dir() / (model_name + ".gcode")).string(), "generic-i3", "pla");
 }
 
-// The job's commands in the mock's log: after the stream's `M110`, probes removed.
+// The job's commands in the mock's log: after the stream's `M110`, the link's
+// own probes removed (M105 temperature polls, and the M114 barrier it sends to
+// learn whether every line was accepted, drivers/link/delivery_engine.cpp;
+// neither is in the profiles' G-code).
 std::vector<std::string> job_commands(const std::vector<std::string>& executed) {
     auto start = std::find_if(executed.rbegin(), executed.rend(),
                               [](const std::string& c) { return c.rfind("M110", 0) == 0; });
     std::vector<std::string> out;
     for (auto it = start.base(); it != executed.end(); ++it)
-        if (*it != "M105") out.push_back(*it);
+        if (*it != "M105" && *it != "M114") out.push_back(*it);
     return out;
 }
 
