@@ -4,17 +4,19 @@
 //                                (counters: tiny and Bezier patch counts)
 //   Layers/<model>/tol_<τ>       one pass over all layers z = (i + ½)·0.2 with a
 //                                LayerSlicer, τ = 0.02 and 0.01 (counters: median,
-//                                90th percentile and max time per layer in ms)
+//                                90th percentile and max CPU time per layer in ms)
 //   PlanarLayer/<model>/tol_0.02 a layer exactly on a face lying in the plane,
 //                                against an ordinary layer of the same model
 // Every benchmark reports the process's peak resident memory (ru_maxrss) so far.
+// Per-layer times are the thread's CPU time (CLOCK_THREAD_CPUTIME_ID): on a
+// shared, loaded machine wall time mostly measures the other processes.
 // Run: build/<dir>/bench/slice/bench_slice [--benchmark_filter=Layers/sphere]
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -29,6 +31,13 @@ namespace lamina {
 namespace {
 
 constexpr double kLayerHeight = 0.2;
+
+// CPU time of the calling thread, in ms.
+double thread_cpu_ms() {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) / 1e6;
+}
 
 double peak_rss_mb() {
     rusage usage{};
@@ -78,9 +87,9 @@ void all_layers(benchmark::State& state, const std::string& model_name, double t
         regions = 0;
         LayerSlicer slicer(index, settings);
         for (double z : heights) {
-            const auto start = std::chrono::steady_clock::now();
+            const double start = thread_cpu_ms();
             Layer layer = slicer.slice(z);
-            layer_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            layer_ms.push_back(thread_cpu_ms() - start);
             regions += layer.regions.size();
             benchmark::DoNotOptimize(layer);
         }
@@ -101,15 +110,15 @@ void planar_layer(benchmark::State& state, const std::string& model_name, double
     const SliceSettings settings{kTolerance, kLayerHeight};
     double ordinary_ms = 0;
     {
-        const auto start = std::chrono::steady_clock::now();
+        const double start = thread_cpu_ms();
         benchmark::DoNotOptimize(slice_layer(index, ordinary_z, settings));
-        ordinary_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        ordinary_ms = thread_cpu_ms() - start;
     }
     double planar_ms = 0;
     for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
+        const double start = thread_cpu_ms();
         Layer layer = slice_layer(index, planar_z, settings);
-        planar_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        planar_ms = thread_cpu_ms() - start;
         benchmark::DoNotOptimize(layer);
     }
     state.counters["planar_layer_ms"] = planar_ms;
