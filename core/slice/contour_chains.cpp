@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/slice/patch_sampler.hpp"
+
 namespace lamina {
 namespace {
 
@@ -15,6 +17,8 @@ constexpr double merge_distance_mm = 1e-7;
 constexpr double degenerate_width_mm = 1e-9;
 // An on-plane chain whose area / perimeter is below this fraction of τ is a touch.
 constexpr double touch_sliver_width = 1e-3;
+// Nodes of a closed chain whose normals decide its orientation.
+constexpr std::size_t orientation_nodes = 64;
 
 std::uint64_t bucket_key(long long bx, long long by) {
     std::uint64_t k = static_cast<std::uint64_t>(bx) * 0x9E3779B97F4A7C15ULL ^
@@ -43,8 +47,9 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
     // rounded to 1e-7 mm (open addressing, reused). Two copies of one point
     // that round differently are joined by the gap bridging below.
     node_of_.assign(samples.crossings.size(), -1);
+    next_crossing_.assign(samples.crossings.size(), -1);
     node_position_.clear();
-    node_normal_.clear();
+    node_first_crossing_.clear();
     node_on_vertex_.clear();
     std::size_t capacity = 64;
     while (capacity < 2 * samples.crossings.size()) capacity *= 2;
@@ -61,13 +66,14 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         if (found < 0) {
             found = static_cast<int>(node_position_.size());
             node_position_.push_back(crossing.position);
-            node_normal_.push_back(crossing.normal);
+            node_first_crossing_.push_back(static_cast<int>(c));
             node_on_vertex_.push_back(crossing.on_vertex);
             table_nodes_[slot] = found;
             table_keys_[slot] = key;
         } else {
             auto f = static_cast<std::size_t>(found);
-            node_normal_[f] = node_normal_[f] + crossing.normal;
+            next_crossing_[c] = node_first_crossing_[f];
+            node_first_crossing_[f] = static_cast<int>(c);
             node_on_vertex_[f] = node_on_vertex_[f] && crossing.on_vertex;
         }
         node_of_[c] = found;
@@ -193,9 +199,15 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         if (contour.closed) {
             double alignment = 0;
             std::size_t n = chain.nodes.size();
-            for (std::size_t i = 0; i < n; ++i) {
+            std::size_t count = std::min(n, orientation_nodes);
+            for (std::size_t k = 0; k < count; ++k) {
+                std::size_t i = k * n / count;
                 Vec2 tangent = contour.points[(i + 1) % n] - contour.points[(i + n - 1) % n];
-                Vec3 normal = node_normal_[static_cast<std::size_t>(chain.nodes[i])];
+                // The sum of the normals of the node's crossings.
+                Vec3 normal{0, 0, 0};
+                for (int c = node_first_crossing_[static_cast<std::size_t>(chain.nodes[i])]; c >= 0;
+                     c = next_crossing_[static_cast<std::size_t>(c)])
+                    normal = normal + crossing_normal(samples.crossings[static_cast<std::size_t>(c)]);
                 alignment += dot(tangent, Vec2{-normal.y, normal.x});
             }
             if (alignment < 0) std::reverse(contour.points.begin(), contour.points.end());

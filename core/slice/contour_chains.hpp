@@ -3,7 +3,9 @@
 // coincide (a crossing on a border shared by two patches or faces is found
 // by both), joined along the sampler's links into chains, open ends closer
 // than τ are bridged (gaps between faces), and every closed chain is
-// oriented from the outward normals so that the material is on its left.
+// oriented from the outward normals so that the material is on its left
+// (the normals of up to 64 nodes spread evenly along the chain: every one on
+// a short chain).
 // Chains that enclose no area (a plane touching along a ruling or at a pole)
 // are dropped: those are touches, found by the cells.
 #pragma once
@@ -32,7 +34,8 @@ public:
 private:
     std::vector<int> node_of_;     // crossing → merged node
     std::vector<Vec2> node_position_;
-    std::vector<Vec3> node_normal_;
+    std::vector<int> node_first_crossing_;  // node → one of its crossings
+    std::vector<int> next_crossing_;        // crossing → the next of the same node, −1
     std::vector<bool> node_on_vertex_;
     std::vector<std::vector<int>> adjacency_;  // node → edge ids
     std::vector<std::pair<int, int>> edges_;

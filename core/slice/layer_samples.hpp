@@ -29,12 +29,16 @@ struct Sample {
 };
 
 // A point on the true intersection of a face with the plane (root-found on
-// the patch to ~1e-12 mm), with the outward normal there.
+// the patch to ~1e-13 mm). Its outward normal, like a sample's, is evaluated
+// on demand (crossing_normal() in patch_sampler.hpp): only the few a
+// contour's orientation looks at are ever needed.
 struct Crossing {
     Vec2 position;
-    Vec3 normal;
+    const TinyPatch* patch = nullptr;
+    double s = 0, t = 0;  // local parameters on patch->patch
     int body = 0;
     int face = 0;
+    bool reversed = false;   // the face's outward normal is −(Ss × St)
     bool on_vertex = false;  // lies on a grid point exactly on the plane
 };
 

@@ -1,6 +1,8 @@
 // Grid and point evaluation of rational Bezier patches for the sampler.
 #include "core/slice/patch_grid.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 namespace lamina {
@@ -20,10 +22,81 @@ void bernstein(int degree, double x, double* out) {
     }
 }
 
+namespace {
+
+// Derivatives of the Bernstein basis of degree n: n·(B_{i-1,n-1} − B_{i,n-1}).
+void bernstein_derivative(int degree, double x, double* out) {
+    if (degree == 0) {
+        out[0] = 0;
+        return;
+    }
+    double lower[16];
+    bernstein(degree - 1, x, lower);
+    for (int i = 0; i <= degree; ++i) {
+        double left = i > 0 ? lower[i - 1] : 0;
+        double right = i < degree ? lower[i] : 0;
+        out[i] = degree * (left - right);
+    }
+}
+
+
+constexpr int max_root_iterations = 60;
+
+// Value and derivative of the Bernstein polynomial c[0..degree] at x (de Casteljau).
+void bernstein_value(const double* c, int degree, double x, double& value, double& slope) {
+    double work[16];
+    for (int k = 0; k <= degree; ++k) work[k] = c[k];
+    if (degree == 0) {
+        value = work[0];
+        slope = 0;
+        return;
+    }
+    const double y = 1 - x;
+    for (int level = degree; level > 1; --level)
+        for (int k = 0; k < level; ++k) work[k] = y * work[k] + x * work[k + 1];
+    value = y * work[0] + x * work[1];
+    slope = degree * (work[1] - work[0]);
+}
+
+// The root in [x0, x1] of g = Z − z_plane·W (Bernstein coefficients g, w on
+// [0, 1]: the curve's homogeneous z and weight), whose sign at x0 is that of
+// h0 and at x1 that of h1 (opposite, or one is 0): Newton's method from the
+// secant guess, kept inside the shrinking bracket, until |z/w − z_plane| is
+// below 1e-13 mm (or rounding's floor at that height).
+double bracketed_root(const double* g, const double* w, int degree, double z_plane, double x0,
+                      double h0, double x1, double h1) {
+    if (h0 == 0) return x0;
+    if (h1 == 0) return x1;
+    const double accuracy = std::max(1e-13, 8e-16 * std::abs(z_plane));
+    double lo = x0, hi = x1;  // g(lo) has the sign of h0
+    const bool lo_negative = h0 < 0;
+    double x = x0 + (x1 - x0) * h0 / (h0 - h1);
+    for (int k = 0; k < max_root_iterations; ++k) {
+        double value = 0, slope = 0, weight = 0, unused = 0;
+        bernstein_value(g, degree, x, value, slope);
+        bernstein_value(w, degree, x, weight, unused);
+        if (std::abs(value) <= accuracy * std::abs(weight)) return x;
+        if ((value < 0) == lo_negative) lo = x;
+        else hi = x;
+        double next = slope != 0 ? x - value / slope : (lo + hi) / 2;
+        if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+        if (hi - lo <= 1e-15) return next;
+        x = next;
+    }
+    return x;
+}
+
+}  // namespace
+
 void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt) {
+    patch_ = &patch;
     ns_ = ns;
     nt_ = nt;
     const int rows = patch.rows(), cols = patch.cols();
+    rows_ = rows;
+    cols_ = cols;
+    has_column_.assign(static_cast<std::size_t>(nt), 0);
+    column_.resize(static_cast<std::size_t>(nt * rows));
     basis_s_.resize(static_cast<std::size_t>(ns * rows));
     basis_t_.resize(static_cast<std::size_t>(nt * cols));
     for (int i = 0; i < ns; ++i)
@@ -64,24 +137,6 @@ Vec3 patch_point(const BezierPatch& patch, double s, double t) {
     return h.project();
 }
 
-namespace {
-
-// Derivatives of the Bernstein basis of degree n: n·(B_{i-1,n-1} − B_{i,n-1}).
-void bernstein_derivative(int degree, double x, double* out) {
-    if (degree == 0) {
-        out[0] = 0;
-        return;
-    }
-    double lower[16];
-    bernstein(degree - 1, x, lower);
-    for (int i = 0; i <= degree; ++i) {
-        double left = i > 0 ? lower[i - 1] : 0;
-        double right = i < degree ? lower[i] : 0;
-        out[i] = degree * (left - right);
-    }
-}
-
-}  // namespace
 
 void patch_point_and_normal(const BezierPatch& patch, double s, double t, Vec3& point,
                             Vec3& normal) {
@@ -105,6 +160,43 @@ void patch_point_and_normal(const BezierPatch& patch, double s, double t, Vec3& 
     Vec3 su = (Vec3{hs.x, hs.y, hs.z} - point * hs.w) / h.w;
     Vec3 st = (Vec3{ht.x, ht.y, ht.z} - point * ht.w) / h.w;
     normal = cross(su, st);
+}
+
+
+const Vec4* PatchGrid::column_curve(int j) {
+    Vec4* out = &column_[static_cast<std::size_t>(j * rows_)];
+    if (!has_column_[static_cast<std::size_t>(j)]) {
+        const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
+        for (int a = 0; a < rows_; ++a) {
+            Vec4 sum{0, 0, 0, 0};
+            for (int b = 0; b < cols_; ++b) sum = sum + patch_->cp(a, b) * bt[b];
+            out[a] = sum;
+        }
+        has_column_[static_cast<std::size_t>(j)] = 1;
+    }
+    return out;
+}
+
+void PatchGrid::edge_crossing(int i, int j, bool along_t, double z_plane, double h0, double h1,
+                              double& s, double& t, Vec3& point) {
+    const Vec4* curve = along_t ? row_curve(i) : column_curve(j);
+    const int degree = along_t ? patch_->degree_v : patch_->degree_u;
+    const int steps = along_t ? nt_ - 1 : ns_ - 1;
+    const int k0 = along_t ? j : i;
+    double g[16], w[16];
+    for (int k = 0; k <= degree; ++k) {
+        g[k] = curve[k].z - z_plane * curve[k].w;
+        w[k] = curve[k].w;
+    }
+    const double x0 = static_cast<double>(k0) / steps, x1 = static_cast<double>(k0 + 1) / steps;
+    const double x = bracketed_root(g, w, degree, z_plane, x0, h0, x1, h1);
+    double basis[16];
+    bernstein(degree, x, basis);
+    Vec4 h{0, 0, 0, 0};
+    for (int k = 0; k <= degree; ++k) h = h + curve[k] * basis[k];
+    point = h.project();
+    s = along_t ? static_cast<double>(i) / (ns_ - 1) : x;
+    t = along_t ? x : static_cast<double>(j) / (nt_ - 1);
 }
 
 }  // namespace lamina

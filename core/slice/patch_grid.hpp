@@ -1,8 +1,10 @@
 // Fast evaluation of one rational Bezier patch on a regular (s, t) grid, the
 // inner loop of sampling (ALGORITHM.md step 4): Bernstein values are tabled
 // once per grid and the homogeneous net is contracted first along s, then
-// along t. Also evaluates single points with first derivatives, for root
-// finding and normals. Scratch buffers live in the object; one per thread.
+// along t. The contractions are the grid's iso-curves (row i: the curve
+// t ↦ S(s_i, t); column j: s ↦ S(s, t_j)), kept so that a crossing on a grid
+// edge is root-found on one curve instead of the whole net. Also evaluates single points with first derivatives. Scratch buffers
+// live in the object; one per thread.
 #pragma once
 
 #include <vector>
@@ -21,11 +23,24 @@ public:
     int ns() const { return ns_; }
     int nt() const { return nt_; }
 
+    // The exact surface point where the grid edge from (i, j) to (i, j+1)
+    // (along_t) or to (i+1, j) (along s) meets the plane z = z_plane. h0, h1:
+    // the heights (z − z_plane) of the edge's ends, of opposite signs or one
+    // of them 0. `s`, `t` receive the local parameters of the point.
+    void edge_crossing(int i, int j, bool along_t, double z_plane, double h0, double h1,
+                       double& s, double& t, Vec3& point);
+
 private:
-    int ns_ = 0, nt_ = 0;
+    const Vec4* row_curve(int i) const { return &partial_[static_cast<std::size_t>(i * cols_)]; }
+    const Vec4* column_curve(int j);  // s ↦ S(s, t_j), rows_ coefficients
+
+    const BezierPatch* patch_ = nullptr;
+    int ns_ = 0, nt_ = 0, rows_ = 0, cols_ = 0;
     std::vector<double> basis_s_, basis_t_;
-    std::vector<Vec4> partial_;  // [i * cols + b]: contracted along s
+    std::vector<Vec4> partial_;  // [i * cols + b]: contracted along s (row curves)
     std::vector<Vec3> points_;
+    std::vector<Vec4> column_;     // lazily built column curves, [j * rows + a]
+    std::vector<char> has_column_;
 };
 
 // Bernstein polynomials of degree n at x (n <= 15), into out[0..n].

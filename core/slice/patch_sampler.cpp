@@ -18,7 +18,6 @@ constexpr double spacing_factor = 0.45;
 // A piece is sampled directly once its grid has at most this many points a side.
 constexpr int max_piece_grid = 9;
 constexpr int max_split_depth = 48;
-constexpr int max_root_iterations = 60;
 
 double snap(double height) { return std::abs(height) <= on_plane_epsilon_mm ? 0.0 : height; }
 
@@ -100,62 +99,53 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
     }
 }
 
-Vec3 sample_normal(const Sample& sample) {
+namespace {
+
+Vec3 outward_normal(const TinyPatch& tiny, double s, double t, bool reversed) {
     Vec3 point, normal;
-    patch_point_and_normal(sample.patch->patch, sample.s, sample.t, point, normal);
+    patch_point_and_normal(tiny.patch, s, t, point, normal);
     double length = norm(normal);
-    normal = length > 1e-14 ? normal / length : unit_normal(sample.patch->patch, sample.s, sample.t);
-    return sample.reversed ? -normal : normal;
+    normal = length > 1e-14 ? normal / length : unit_normal(tiny.patch, s, t);
+    return reversed ? -normal : normal;
+}
+
+}  // namespace
+
+Vec3 sample_normal(const Sample& sample) {
+    return outward_normal(*sample.patch, sample.s, sample.t, sample.reversed);
+}
+
+Vec3 crossing_normal(const Crossing& crossing) {
+    return outward_normal(*crossing.patch, crossing.s, crossing.t, crossing.reversed);
+}
+
+void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, double& ts,
+                           double& tt) const {
+    // Through the face's (u, v).
+    const ParamRect& whole = tiny_->patch.domain;
+    double u = piece.domain.u_at(s), v = piece.domain.v_at(t);
+    ts = std::clamp(whole.u1 > whole.u0 ? (u - whole.u0) / (whole.u1 - whole.u0) : s, 0.0, 1.0);
+    tt = std::clamp(whole.v1 > whole.v0 ? (v - whole.v0) / (whole.v1 - whole.v0) : t, 0.0, 1.0);
 }
 
 void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
                               double height, bool in_plane, LayerSamples& out) {
-    // (s, t) on the piece → on the tiny patch, through the face's (u, v).
-    const ParamRect& whole = tiny_->patch.domain;
-    double u = piece.domain.u_at(s), v = piece.domain.v_at(t);
-    double ts = whole.u1 > whole.u0 ? (u - whole.u0) / (whole.u1 - whole.u0) : s;
-    double tt = whole.v1 > whole.v0 ? (v - whole.v0) / (whole.v1 - whole.v0) : t;
-    out.samples.push_back(Sample{position, height, tiny_, std::clamp(ts, 0.0, 1.0),
-                                 std::clamp(tt, 0.0, 1.0), tiny_->body, tiny_->face,
+    double ts = 0, tt = 0;
+    to_tiny(piece, s, t, ts, tt);
+    out.samples.push_back(Sample{position, height, tiny_, ts, tt, tiny_->body, tiny_->face,
                                  face_->reversed, in_plane});
 }
 
-int PatchSampler::add_crossing(const BezierPatch& piece, double s0, double t0, double h0,
-                               double s1, double t1, double h1, LayerSamples& out) {
-    // Illinois regula falsi on λ ∈ [0, 1] along the grid edge; h0, h1 differ in sign.
-    double a = 0, b = 1, fa = h0, fb = h1, lambda = 0;
-    if (h0 == 0) {
-        lambda = 0;
-    } else if (h1 == 0) {
-        lambda = 1;
-    } else {
-        int side = 0;
-        for (int k = 0; k < max_root_iterations; ++k) {
-            lambda = (a * fb - b * fa) / (fb - fa);
-            double f = patch_point(piece, s0 + (s1 - s0) * lambda, t0 + (t1 - t0) * lambda).z - z_;
-            if (std::abs(f) < 1e-12 || b - a < 1e-15) break;
-            if ((f < 0) == (fa < 0)) {
-                a = lambda;
-                fa = f;
-                if (side == -1) fb /= 2;
-                side = -1;
-            } else {
-                b = lambda;
-                fb = f;
-                if (side == 1) fa /= 2;
-                side = 1;
-            }
-        }
-    }
-    double s = s0 + (s1 - s0) * lambda, t = t0 + (t1 - t0) * lambda;
+int PatchSampler::add_crossing(const BezierPatch& piece, int i, int j, bool along_t, double h0,
+                               double h1, LayerSamples& out) {
+    double s = 0, t = 0;
+    Vec3 point;
+    grid_.edge_crossing(i, j, along_t, z_, h0, h1, s, t, point);
     if (!kept(piece, s, t)) return -2;
-    Vec3 point, normal;
-    patch_point_and_normal(piece, s, t, point, normal);
-    double length = norm(normal);
-    normal = length > 1e-14 ? normal / length : unit_normal(piece, s, t);
-    if (face_->reversed) normal = -normal;
-    out.crossings.push_back(
-        Crossing{point.xy(), normal, tiny_->body, tiny_->face, h0 == 0 || h1 == 0});
+    double ts = 0, tt = 0;
+    to_tiny(piece, s, t, ts, tt);
+    out.crossings.push_back(Crossing{point.xy(), tiny_, ts, tt, tiny_->body, tiny_->face,
+                                     face_->reversed, h0 == 0 || h1 == 0});
     return static_cast<int>(out.crossings.size()) - 1;
 }
 
@@ -182,11 +172,9 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
         for (int j = 0; j < nt; ++j) {
             bool up = h(i, j) >= 0;
             if (i + 1 < ns && (h(i + 1, j) >= 0) != up)
-                es(i, j) = add_crossing(piece, s_of(i), t_of(j), h(i, j), s_of(i + 1), t_of(j),
-                                        h(i + 1, j), out);
+                es(i, j) = add_crossing(piece, i, j, false, h(i, j), h(i + 1, j), out);
             if (j + 1 < nt && (h(i, j + 1) >= 0) != up)
-                et(i, j) = add_crossing(piece, s_of(i), t_of(j), h(i, j), s_of(i), t_of(j + 1),
-                                        h(i, j + 1), out);
+                et(i, j) = add_crossing(piece, i, j, true, h(i, j), h(i, j + 1), out);
         }
     auto link = [&](int a, int b) {
         if (a >= 0 && b >= 0) out.links.push_back(CrossingLink{a, b});

@@ -37,8 +37,12 @@ private:
     void add_footprint(const BezierPatch& piece, LayerSamples& out);
     void add_sample(const BezierPatch& piece, double s, double t, Vec3 position, double height,
                     bool in_plane, LayerSamples& out);
-    int add_crossing(const BezierPatch& piece, double s0, double t0, double h0, double s1,
-                     double t1, double h1, LayerSamples& out);
+    // (s, t) on `piece` → local parameters on the tiny patch it was split from.
+    void to_tiny(const BezierPatch& piece, double s, double t, double& ts, double& tt) const;
+    // The exact crossing on the grid edge from (i, j) along t or s (heights
+    // h0, h1 at its ends), or −2 if it lies outside the face's trim.
+    int add_crossing(const BezierPatch& piece, int i, int j, bool along_t, double h0, double h1,
+                     LayerSamples& out);
     bool kept(const BezierPatch& piece, double s, double t) const;
 
     const Face* face_ = nullptr;
@@ -54,6 +58,7 @@ private:
 // The outward unit normal at a sample (never NaN; degenerate points take the
 // normal of a nearby regular point).
 Vec3 sample_normal(const Sample& sample);
+Vec3 crossing_normal(const Crossing& crossing);
 
 // Grid points needed along s and t so that neighbouring grid points are at
 // most `spacing` apart (a bound from the control net's differences and weights).
