@@ -97,7 +97,8 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
     // Within a thousandth of the sliver width (τ/10⁴ in the slicer: rounding,
     // not a gap) along 20 sliver widths (2τ): a point tangency between curves
     // of relative radius below (2τ)² / (8τ/10⁴) = 5000τ never qualifies.
-    const SharedBoundaryRule shared{min_hole_width_mm / 1000, 20 * min_hole_width_mm};
+    // Next to such a run, wedges thinner than the sliver width are covered too.
+    const SharedBoundaryRule shared{min_hole_width_mm / 1000, 20 * min_hole_width_mm, min_hole_width_mm};
     ClipperLib::Paths strips;
     for (const Ring& strip : shared_boundary_strips(rings, shared)) strips.push_back(to_path(strip, true));
     ClipperLib::Clipper clipper;

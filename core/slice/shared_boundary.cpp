@@ -1,7 +1,8 @@
 // Shared boundary pieces between loops (see shared_boundary.hpp): edges are
 // hashed into a grid of min_length cells, pairs of edges from different rings
-// in a cell are tested, matching pairs are grouped into runs (same two rings,
-// neighbouring edges), and the pairs of every run long enough become strips.
+// in a cell are tested, matching pairs (within the sliver width) are grouped
+// into runs (same two rings, neighbouring edges), and the pairs of every run
+// whose coinciding pairs are long enough become strips.
 #include "core/slice/shared_boundary.hpp"
 
 #include <algorithm>
@@ -26,6 +27,7 @@ struct Match {
     int e = 0, f = 0;
     double s0 = 0, s1 = 0;  // along e, from e.a (mm)
     double d0 = 0, d1 = 0;  // f's offset at s0, s1
+    bool tight = false;     // within the coincidence distance (else within the sliver width)
 };
 
 std::uint64_t cell_key(long long x, long long y) {
@@ -66,7 +68,7 @@ private:
     std::unordered_map<std::uint64_t, std::vector<int>> cells_;
 };
 
-bool match(const std::vector<Edge>& edges, int ie, int jf, double coincidence, Match& out) {
+bool match(const std::vector<Edge>& edges, int ie, int jf, double coincidence, double width, Match& out) {
     const Edge& e = edges[static_cast<std::size_t>(ie)];
     const Edge& f = edges[static_cast<std::size_t>(jf)];
     const Vec2 along = e.b - e.a, other = f.b - f.a;
@@ -78,8 +80,10 @@ bool match(const std::vector<Edge>& edges, int ie, int jf, double coincidence, M
     const double s0 = std::max(0.0, std::min(t0, t1)), s1 = std::min(length, std::max(t0, t1));
     if (s1 <= s0) return false;
     auto offset = [&](double s) { return o0 + (o1 - o0) * (s - t0) / (t1 - t0); };
-    out = {ie, jf, s0, s1, offset(s0), offset(s1)};
-    return std::abs(out.d0) <= coincidence && std::abs(out.d1) <= coincidence;
+    out = {ie, jf, s0, s1, offset(s0), offset(s1), false};
+    const double apart = std::max(std::abs(out.d0), std::abs(out.d1));
+    out.tight = apart <= coincidence;
+    return apart <= width;
 }
 
 int find(std::vector<int>& parent, int i) {
@@ -143,7 +147,8 @@ std::vector<Ring> shared_boundary_strips(const std::vector<const Ring*>& rings,
             if (distance(ring[i], ring[(i + 1) % n]) > 0)
                 edges.push_back({static_cast<int>(r), static_cast<int>(i), ring[i], ring[(i + 1) % n]});
     }
-    const EdgeGrid grid(edges, rule.min_length, rule.coincidence);
+    const double width = std::max(rule.coincidence, rule.sliver_width);
+    const EdgeGrid grid(edges, rule.min_length, width);
     std::unordered_set<std::uint64_t> seen;
     std::vector<Match> matches;
     grid.for_each_pair([&](int i, int j) {
@@ -151,12 +156,13 @@ std::vector<Ring> shared_boundary_strips(const std::vector<const Ring*>& rings,
         const std::uint64_t key = (static_cast<std::uint64_t>(std::min(i, j)) << 32) | static_cast<std::uint64_t>(std::max(i, j));
         if (!seen.insert(key).second) return;
         Match m;
-        if (match(edges, i, j, rule.coincidence, m)) matches.push_back(m);
+        if (match(edges, i, j, rule.coincidence, width, m)) matches.push_back(m);
     });
     if (matches.empty()) return strips;
     const std::vector<int> run = group_runs(edges, ring_sizes, matches);
     std::unordered_map<int, double> run_length;
-    for (std::size_t m = 0; m < matches.size(); ++m) run_length[run[m]] += matches[m].s1 - matches[m].s0;
+    for (std::size_t m = 0; m < matches.size(); ++m)
+        if (matches[m].tight) run_length[run[m]] += matches[m].s1 - matches[m].s0;
     for (std::size_t m = 0; m < matches.size(); ++m)
         if (run_length[run[m]] > rule.min_length) strips.push_back(strip(edges, matches[m], rule.coincidence));
     return strips;

@@ -10,7 +10,9 @@
 // A piece counts as shared when two edges of different rings run
 // antiparallel within `coincidence` of each other, and the run of such edges
 // between the same two rings is longer than `min_length` (each edge may be
-// short: fitted contours are dense polylines). Two rings that merely touch at
+// short: fitted contours are dense polylines), counting only the edges within
+// `coincidence`; edges of the same run within `sliver_width` are covered as
+// well. Two rings that merely touch at
 // a point — two spheres tangent in the plane — come within `coincidence` only
 // along a run far shorter than `min_length`, and stay apart. Pure computation;
 // any thread.
@@ -25,6 +27,11 @@ namespace lamina {
 struct SharedBoundaryRule {
     double coincidence = 0;  // mm: how far apart two boundaries may be and still be one
     double min_length = 0;   // mm: how long the shared run must be
+    // mm: next to a shared run, the wedge where the two boundaries part, while
+    // closer than this, is a sliver of the same contact (a fitted contour
+    // rounding the corner where a nut's face meets the rod it sits on) and is
+    // covered too. At most `coincidence` means no wedges.
+    double sliver_width = 0;
 };
 
 // rings: closed, each with its material on the left (counter-clockwise outer

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -107,6 +108,30 @@ TEST(SharedBoundary, TwoCirclesTangentAtAPointStayTwoRegions) {
         const std::vector<Region> regions = union_regions(loops, {}, kSliver);
         EXPECT_EQ(regions.size(), 2u);
     }
+}
+
+double distance_to_ring(Vec2 q, const Ring& ring) {
+    double best = 1e300;
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 a = ring[i], ab = ring[(i + 1) % n] - a;
+        const double t = std::clamp(dot(q - a, ab) / dot(ab, ab), 0.0, 1.0);
+        best = std::min(best, distance(q, a + ab * t));
+    }
+    return best;
+}
+
+TEST(SharedBoundary, TheSliverWedgeWhereTwoSharedBoundariesPartIsFilled) {
+    // A nut under a rod: its fitted contour cuts the corner where its face
+    // x = 2 meets the rod, leaving a wedge 0.094 mm long and 2 µm high open
+    // to the outside, whose tip lies 0.094 mm from the true outline.
+    const Ring rod = rectangle({0, 0}, {20, 1}, 0.1);
+    const Ring nut{{2, -3}, {5, -3}, {5, 0}, {3, 0}, {2.094, 0}, {2, -0.002}};
+    const std::vector<Region> regions = union_regions({rod, nut}, {}, kSliver);
+    ASSERT_EQ(regions.size(), 1u);
+    const Ring exact{{0, 0}, {2, 0}, {2, -3}, {5, -3}, {5, 0}, {20, 0}, {20, 1}, {0, 1}};
+    double farthest = 0;
+    for (Vec2 p : regions[0].outer) farthest = std::max(farthest, distance_to_ring(p, exact));
+    EXPECT_LT(farthest, 1e-4);
 }
 
 TEST(SharedBoundary, TwoBoxesWithAGapOfTwoTauStayTwoRegions) {

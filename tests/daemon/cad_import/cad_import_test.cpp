@@ -2,7 +2,9 @@
 // faces, the same volumes, and clear errors for files that are not models.
 #include "daemon/cad_import/cad_import.hpp"
 
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRep_Tool.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
@@ -14,15 +16,18 @@
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <gp_Ax2.hxx>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/nurbs/surface_eval.hpp"
 
 namespace lamina {
 namespace {
@@ -78,6 +83,52 @@ TEST(CadImport, SharedStepModelsHaveTheSolidsAndFacesOpenCascadeReports) {
             EXPECT_NEAR(solid.lamina_volume_mm3, solid.occt_volume_mm3, 0.02 * solid.occt_volume_mm3);
         }
     }
+}
+
+// boxed_sphere (written by Rhino) stores pcurves up to 0.06 mm away from the
+// 3D edges they stand for, while the 3D edges lie on the surfaces within
+// 3e-5 mm: the trim loops must follow the edges, or neighbouring faces do not
+// meet and the sections stay open.
+TEST(CadImport, TrimLoopsFollowTheSolidsEdgesEvenWhereTheFilesPcurvesStray) {
+    const std::string path = kShared + "axom_boxed_sphere.step";
+    const double chord = 0.002;
+    const CadImport imported = import_cad_file(path, {chord});
+    const TopoDS_Shape shape = occt_read(path);
+    TopExp_Explorer solid(shape, TopAbs_SOLID);
+    ASSERT_TRUE(solid.More());
+    const Body& body = imported.model.bodies.at(0);
+    double worst = 0;
+    std::size_t f = 0;
+    for (TopExp_Explorer e(solid.Current(), TopAbs_FACE); e.More(); e.Next(), ++f) {
+        std::vector<std::pair<Vec3, Vec3>> image;  // the trim loops on the surface, as chords
+        for (const TrimLoop& loop : body.faces.at(f).trim)
+            for (std::size_t i = 0; i < loop.size(); ++i) {
+                const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
+                image.emplace_back(evaluate_point(body.faces[f].surface, a.x, a.y),
+                                   evaluate_point(body.faces[f].surface, b.x, b.y));
+            }
+        for (TopExp_Explorer edges(e.Current(), TopAbs_EDGE); edges.More(); edges.Next()) {
+            const TopoDS_Edge& edge = TopoDS::Edge(edges.Current());
+            if (BRep_Tool::Degenerated(edge)) continue;
+            const BRepAdaptor_Curve curve(edge);
+            for (int k = 1; k < 8; ++k) {
+                const gp_Pnt q = curve.Value(curve.FirstParameter() + (curve.LastParameter() - curve.FirstParameter()) * k / 8);
+                double nearest = 1e300;
+                const Vec3 x{q.X(), q.Y(), q.Z()};
+                for (const auto& [a, b] : image) {
+                    const Vec3 ab = b - a;
+                    const double t = dot(ab, ab) > 0 ? std::clamp(dot(x - a, ab) / dot(ab, ab), 0.0, 1.0) : 0.0;
+                    nearest = std::min(nearest, distance(x, a + ab * t));
+                }
+                worst = std::max(worst, nearest);
+                if (nearest > 2 * chord)
+                    ADD_FAILURE() << "face " << f << ": edge point (" << q.X() << ", " << q.Y() << ", " << q.Z()
+                                  << ") is " << nearest << " mm from the trim";
+            }
+        }
+    }
+    // Trim points lie on the edges; between them the edge is within the chord.
+    EXPECT_LT(worst, 2 * chord);
 }
 
 TEST(CadImport, IgesSurfaceModelsAreSewnIntoBodies) {

@@ -222,15 +222,11 @@ std::string case_name(const ::testing::TestParamInfo<Case>& test) {
     return name;
 }
 
+// boxed_sphere: Rhino's pcurves stray 0.06 mm from the 3D edges (trims follow
+// the edges); AS1: an assembly of touching bodies (shared boundaries merge).
 INSTANTIATE_TEST_SUITE_P(SharedStepModels, CadSection,
-                         ::testing::Values(Case{"occt_screw.step", 0.02}, Case{"occt_linkrods.step", 0.02}),
-                         case_name);
-
-// Known to fail today, kept visible rather than deleted (issue 7 stays open):
-// boxed_sphere — at z = -3.52 mm Lamina finds 1 loop where the oracle has 3;
-// AS1 — the assembly slices to thousands of loops where there is one.
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, CadSection,
-                         ::testing::Values(Case{"axom_boxed_sphere.step", 0.02},
+                         ::testing::Values(Case{"occt_screw.step", 0.02}, Case{"occt_linkrods.step", 0.02},
+                                           Case{"axom_boxed_sphere.step", 0.02},
                                            Case{"pythonocc_as1-oc-214.stp", 0.05}),
                          case_name);
 
