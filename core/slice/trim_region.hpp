@@ -13,7 +13,11 @@ namespace lamina {
 // Even-odd point-in-polygon of p against one closed loop.
 bool point_in_loop(const TrimLoop& loop, Vec2 p);
 
-// True when the trim is empty, or p is inside the outer loop and outside every hole.
+// Whether p lies on one of the loop's edges, within 1e-9 of the loop's size.
+bool point_on_loop(const TrimLoop& loop, Vec2 p);
+
+// True when the trim is empty, or p is inside or on the outer loop and not strictly
+// inside any hole (a point on a hole's edge is on the material's boundary: kept).
 bool inside_trim(const std::vector<TrimLoop>& trim, Vec2 p);
 
 }  // namespace lamina

@@ -26,5 +26,24 @@ TEST(TrimRegion, PointInLoopWorksForConcaveLoops) {
     EXPECT_FALSE(point_in_loop(l_shape, {1.5, 1.5}));
 }
 
+TEST(TrimRegion, PointsOnEveryEdgeAndCornerOfTheOuterLoopAreKept) {
+    // An imported sphere's loop runs along its own domain: a sample on the seam
+    // (u = u_max) or at the pole (v = v_max) belongs to the face.
+    const TrimLoop domain{{0, 0}, {6.283185307179586, 0}, {6.283185307179586, 3.14159}, {0, 3.14159}};
+    const std::vector<TrimLoop> trim{domain};
+    for (Vec2 p : {Vec2{6.283185307179586, 1.0}, Vec2{3.0, 3.14159}, Vec2{0.0, 1.0}, Vec2{3.0, 0.0},
+                   Vec2{6.283185307179586, 3.14159}, Vec2{0.0, 0.0}})
+        EXPECT_TRUE(inside_trim(trim, p)) << p.x << ", " << p.y;
+    EXPECT_FALSE(inside_trim(trim, {6.2832, 1.0})) << "just beyond the seam";
+    EXPECT_FALSE(inside_trim(trim, {3.0, 3.1416})) << "just beyond the pole";
+}
+
+TEST(TrimRegion, PointsOnAHolesEdgeAreOnTheMaterialsBoundaryAndKept) {
+    std::vector<TrimLoop> trim{kSquare, kHole};
+    EXPECT_TRUE(inside_trim(trim, {0.6, 0.5})) << "on the hole's right edge";
+    EXPECT_TRUE(inside_trim(trim, {0.5, 0.6})) << "on the hole's top edge";
+    EXPECT_FALSE(inside_trim(trim, {0.59, 0.5})) << "inside the hole";
+}
+
 }  // namespace
 }  // namespace lamina
