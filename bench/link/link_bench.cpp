@@ -7,6 +7,10 @@
 //     --stream_seconds (default 10; 60 for the figure) and reports the
 //     mock's planner underruns (the planner ran dry while moves were due).
 // The link runs on its own io_context thread; the mock on MockPrinterThread.
+// The mock keeps its M155 autoreports 2 s apart in real time whatever its
+// speed factor (at --speed 1000 they used to come every 2 ms and, at 115200
+// baud, filled the wire so that the 115200 cases never finished).
+// LAMINA_LINK_DEBUG=1 logs every line each way on stderr.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
