@@ -1,6 +1,7 @@
 // Outer walls from G-code and the contours they bound (see gcode_walls.hpp).
 #include "bench/compare/lib/gcode_walls.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
@@ -32,7 +33,7 @@ bool is_command(std::string_view line, std::string_view command) {
 }
 
 struct Reader {
-    std::string_view wall_type;
+    std::vector<std::string> wall_types;
     std::vector<WallLayer> layers;
     bool relative_xyz = false, relative_e = false, in_wall = false;
     double x = 0, y = 0, z = 0, e = 0;
@@ -73,7 +74,7 @@ struct Reader {
             finish_polyline();
             std::string_view type = text.substr(6);
             while (!type.empty() && (type.back() == '\r' || type.back() == ' ')) type.remove_suffix(1);
-            in_wall = type == wall_type;
+            in_wall = std::find(wall_types.begin(), wall_types.end(), type) != wall_types.end();
         } else if (is_command(text, "G0") || is_command(text, "G1")) {
             move(text);
         } else if (is_command(text, "G2") || is_command(text, "G3")) {
@@ -123,9 +124,9 @@ void collect(const ClipperLib::PolyNode& node, std::vector<Region>& out) {
 
 }  // namespace
 
-std::vector<WallLayer> read_outer_walls(std::string_view gcode, std::string_view wall_type) {
+std::vector<WallLayer> read_outer_walls(std::string_view gcode, const std::vector<std::string>& wall_types) {
     Reader reader;
-    reader.wall_type = wall_type;
+    reader.wall_types = wall_types;
     std::size_t start = 0;
     while (start < gcode.size()) {
         std::size_t end = gcode.find('\n', start);

@@ -25,10 +25,11 @@ struct WallLayer {
 };
 
 // The outer-wall polylines of each layer, in printing order of the layers.
-// `wall_type` is the text after ";TYPE:" that marks the outer wall.
+// `wall_types` are the texts after ";TYPE:" that mark the outer wall
+// (PrusaSlicer calls an outer wall over thin air "Overhang perimeter").
 // Understands G0/G1 with X Y Z E, G90/G91 (absolute/relative XYZ), M82/M83
 // (absolute/relative E) and G92 E; a move extrudes when E grows.
-std::vector<WallLayer> read_outer_walls(std::string_view gcode, std::string_view wall_type);
+std::vector<WallLayer> read_outer_walls(std::string_view gcode, const std::vector<std::string>& wall_types);
 
 // The contour rebuilt from one layer's outer walls (see above), moved by
 // `shift` (G-code frame → model frame) and placed at height `z`.

@@ -150,7 +150,8 @@ void run_one(Method method, const ExternalSlicers& found, const std::string& mod
         out.external.push_back(run);
         return;
     }
-    const std::vector<WallLayer> walls = read_outer_walls(read_text(gcode), prusa ? "External perimeter" : "WALL-OUTER");
+    const std::vector<WallLayer> walls = read_outer_walls(read_text(gcode), prusa ? std::vector<std::string>{"External perimeter", "Overhang perimeter"}
+                                                                           : std::vector<std::string>{"WALL-OUTER"});
     run.ok = true;
     run.layers = static_cast<int>(walls.size());
     const MeshFrame frame = frame_of(mesh);

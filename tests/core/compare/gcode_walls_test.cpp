@@ -27,7 +27,7 @@ const char* const kTwoLayers =
     "G1 X0 Y0\nG1 X10 Y0 E0.5\nG1 X10 Y10 E0.5\nG1 X0 Y10 E0.5\nG1 X0 Y0.1 E0.5\n";
 
 TEST(ReadOuterWalls, CollectsTheOuterWallLoopsOfEachLayer) {
-    const std::vector<WallLayer> layers = read_outer_walls(kTwoLayers, "External perimeter");
+    const std::vector<WallLayer> layers = read_outer_walls(kTwoLayers, {"External perimeter"});
     ASSERT_EQ(layers.size(), 2u);
     EXPECT_DOUBLE_EQ(layers[0].print_z, 0.2);
     EXPECT_DOUBLE_EQ(layers[1].print_z, 0.4);
@@ -39,21 +39,29 @@ TEST(ReadOuterWalls, CollectsTheOuterWallLoopsOfEachLayer) {
 }
 
 TEST(ReadOuterWalls, OtherWallTypesAreIgnored) {
-    EXPECT_TRUE(read_outer_walls(kTwoLayers, "WALL-OUTER")[0].loops.empty());
+    EXPECT_TRUE(read_outer_walls(kTwoLayers, {"WALL-OUTER"})[0].loops.empty());
 }
 
 TEST(ReadOuterWalls, ALayerWithoutWallsIsStillALayer) {
     const std::vector<WallLayer> layers =
         read_outer_walls("G1 Z0.2\n;TYPE:FILL\nG1 X0 Y0\nG1 X5 Y0 E1\nG1 Z0.4\n;TYPE:WALL-OUTER\n"
                          "G1 X0 Y0\nG1 X5 Y0 E2\nG1 X5 Y5 E3\nG1 X0 Y5 E4\n",
-                         "WALL-OUTER");
+                         {"WALL-OUTER"});
     ASSERT_EQ(layers.size(), 2u);
     EXPECT_TRUE(layers[0].loops.empty());
     EXPECT_EQ(layers[1].loops.size(), 1u);
 }
 
+TEST(ReadOuterWalls, EveryGivenTypeCountsAsOuterWall) {
+    const std::vector<WallLayer> layers =
+        read_outer_walls("G1 Z0.2\n;TYPE:Overhang perimeter\nG1 X0 Y0\nG1 X5 Y0 E1\nG1 X5 Y5 E2\nG1 X0 Y5 E3\n",
+                         {"External perimeter", "Overhang perimeter"});
+    ASSERT_EQ(layers.size(), 1u);
+    EXPECT_EQ(layers[0].loops.size(), 1u);
+}
+
 TEST(ContourFromWalls, LiesHalfALineWidthOutsideTheWalls) {
-    const std::vector<WallLayer> layers = read_outer_walls(kTwoLayers, "External perimeter");
+    const std::vector<WallLayer> layers = read_outer_walls(kTwoLayers, {"External perimeter"});
     const Layer layer = contour_from_walls(layers[0], 0.2, {-5, -5}, 0.1);
     EXPECT_DOUBLE_EQ(layer.z, 0.1);
     ASSERT_EQ(layer.regions.size(), 1u);
