@@ -1,83 +1,18 @@
-// Builds the patch index (ALGORITHM.md steps 1–3) and answers "which tiny
-// patches are near this plane": Bezier decomposition of every face (kernel),
-// then subdivision until each piece is flat within τ/4 and its control net's
-// z-extent is at most h. Queries use a binary search on the sorted minimum z
-// and the largest z-extent, so a query costs O(log n + patches returned).
+// Builds the patch index (Bezier decomposition of every face, the exact bounds)
+// and sweeps a plane through it, subdividing lazily. See patch_index.hpp.
 #include "core/slice/patch_index.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "core/nurbs/bezier_decomposition.hpp"
-#include "core/nurbs/patch_bounds.hpp"
-#include "core/nurbs/subdivision.hpp"
+#include "core/nurbs/bezier_eval.hpp"
 
 namespace lamina {
 namespace {
-
-// Subdivision stops at this depth even if the criteria are not met (a
-// degenerate or wildly curved net); 2^40 pieces are never reached in practice.
-constexpr int max_subdivision_depth = 40;
-
-// Length of the control polygon along s (rows: i varies) and along t, the
-// largest over all rows/columns: which direction to split.
-void control_extents(const BezierPatch& patch, double& along_s, double& along_t) {
-    along_s = 0;
-    along_t = 0;
-    for (int j = 0; j < patch.cols(); ++j) {
-        double length = 0;
-        for (int i = 0; i + 1 < patch.rows(); ++i)
-            length += distance(patch.cp(i + 1, j).project(), patch.cp(i, j).project());
-        along_s = std::max(along_s, length);
-    }
-    for (int i = 0; i < patch.rows(); ++i) {
-        double length = 0;
-        for (int j = 0; j + 1 < patch.cols(); ++j)
-            length += distance(patch.cp(i, j + 1).project(), patch.cp(i, j).project());
-        along_t = std::max(along_t, length);
-    }
-}
-
-// How much z changes along s and along t over the net: the direction that
-// reduces the z-extent fastest when split.
-void z_variation(const BezierPatch& patch, double& along_s, double& along_t) {
-    along_s = 0;
-    along_t = 0;
-    for (int i = 0; i + 1 < patch.rows(); ++i)
-        for (int j = 0; j < patch.cols(); ++j)
-            along_s = std::max(along_s, std::abs(patch.cp(i + 1, j).project().z -
-                                                 patch.cp(i, j).project().z));
-    for (int i = 0; i < patch.rows(); ++i)
-        for (int j = 0; j + 1 < patch.cols(); ++j)
-            along_t = std::max(along_t, std::abs(patch.cp(i, j + 1).project().z -
-                                                 patch.cp(i, j).project().z));
-}
-
-void subdivide(const BezierPatch& patch, int depth, const SliceSettings& settings, int body,
-               int face, std::vector<TinyPatch>& out) {
-    Box3 bounds = control_bounds(patch);
-    bool flat = flatness_deviation(patch) <= settings.tolerance_mm / 4;
-    bool low = bounds.max.z - bounds.min.z <= settings.layer_height_mm;
-    if ((flat && low) || depth >= max_subdivision_depth) {
-        out.push_back(TinyPatch{patch, bounds, body, face});
-        return;
-    }
-    bool split_along_s;
-    if (!low) {
-        double zs = 0, zt = 0;
-        z_variation(patch, zs, zt);
-        split_along_s = zs >= zt;
-    } else {
-        double ls = 0, lt = 0;
-        control_extents(patch, ls, lt);
-        split_along_s = ls >= lt;
-    }
-    auto halves = split_along_s ? split_u(patch) : split_v(patch);
-    subdivide(halves.first, depth + 1, settings, body, face, out);
-    subdivide(halves.second, depth + 1, settings, body, face, out);
-}
 
 void check_settings(const SliceSettings& settings) {
     if (!std::isfinite(settings.tolerance_mm) || settings.tolerance_mm <= 0)
@@ -86,6 +21,59 @@ void check_settings(const SliceSettings& settings) {
     if (!std::isfinite(settings.layer_height_mm) || settings.layer_height_mm <= 0)
         throw InputError("slice settings: layer height must be a positive number of mm, got " +
                          std::to_string(settings.layer_height_mm));
+}
+
+TinyPatch to_tiny(PatchPiece piece) {
+    return TinyPatch{std::move(piece.patch), piece.bounds, piece.body, piece.face};
+}
+
+bool box_contains(const Box3& outer, const Box3& inner) {
+    return outer.contains(inner.min) && outer.contains(inner.max);
+}
+
+// Visits every tiny patch of the pieces, depth first.
+template <typename Visit>
+void subdivide_all(std::vector<PatchPiece> stack, const SliceSettings& settings, Visit&& visit) {
+    while (!stack.empty()) {
+        PatchPiece piece = std::move(stack.back());
+        stack.pop_back();
+        if (is_tiny(piece, settings)) {
+            visit(std::move(piece));
+            continue;
+        }
+        auto halves = halve(piece, settings);
+        stack.push_back(std::move(halves.second));
+        stack.push_back(std::move(halves.first));
+    }
+}
+
+// The union of the tiny patches' control boxes. Seeded with points on the
+// surface (inside that union), a piece whose box the union already holds
+// cannot widen it and is not subdivided.
+Box3 tight_bounds(const std::vector<PatchPiece>& roots, const SliceSettings& settings) {
+    Box3 box;
+    for (const PatchPiece& root : roots)
+        for (double s : {0.0, 0.5, 1.0})
+            for (double t : {0.0, 0.5, 1.0}) box.add(evaluate_point(root.patch, s, t));
+    std::vector<PatchPiece> stack(roots.begin(), roots.end());
+    while (!stack.empty()) {
+        PatchPiece piece = std::move(stack.back());
+        stack.pop_back();
+        if (box_contains(box, piece.bounds)) continue;
+        if (is_tiny(piece, settings)) {
+            box.add(piece.bounds);
+            continue;
+        }
+        auto halves = halve(piece, settings);
+        stack.push_back(std::move(halves.first));
+        stack.push_back(std::move(halves.second));
+    }
+    return box;
+}
+
+bool lower_first(const TinyPatch* a, const TinyPatch* b) {
+    return std::tie(a->bounds.min.z, a->body, a->face, a->patch.domain.u0, a->patch.domain.v0) <
+           std::tie(b->bounds.min.z, b->body, b->face, b->patch.domain.u0, b->patch.domain.v0);
 }
 
 }  // namespace
@@ -97,56 +85,84 @@ PatchIndex PatchIndex::build(const Model& model, const SliceSettings& settings) 
     index.settings_ = settings;
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
         const Body& body = model.bodies[b];
-        for (std::size_t f = 0; f < body.faces.size(); ++f) {
-            std::vector<BezierPatch> beziers = decompose_to_bezier(body.faces[f].surface);
-            index.bezier_patch_count_ += beziers.size();
-            for (const BezierPatch& patch : beziers)
-                subdivide(patch, 0, settings, static_cast<int>(b), static_cast<int>(f),
-                          index.patches_);
-        }
+        for (std::size_t f = 0; f < body.faces.size(); ++f)
+            for (BezierPatch& patch : decompose_to_bezier(body.faces[f].surface))
+                index.roots_.push_back(
+                    make_piece(std::move(patch), static_cast<int>(b), static_cast<int>(f)));
     }
-    std::stable_sort(index.patches_.begin(), index.patches_.end(),
-                     [](const TinyPatch& a, const TinyPatch& b) {
-                         return a.bounds.min.z < b.bounds.min.z;
+    std::stable_sort(index.roots_.begin(), index.roots_.end(),
+                     [](const PatchPiece& a, const PatchPiece& c) {
+                         return a.bounds.min.z < c.bounds.min.z;
                      });
-    index.min_z_.reserve(index.patches_.size());
-    for (const TinyPatch& patch : index.patches_) {
-        index.min_z_.push_back(patch.bounds.min.z);
-        index.max_z_extent_ = std::max(index.max_z_extent_, patch.bounds.max.z - patch.bounds.min.z);
-        index.bounds_.add(patch.bounds);
-    }
+    index.bounds_ = tight_bounds(index.roots_, settings);
     return index;
 }
 
-std::vector<const TinyPatch*> PatchIndex::patches_near(double z) const {
-    double tau = settings_.tolerance_mm;
-    // Every patch near z has min z in [z - τ - max extent, z + τ].
-    auto first = std::lower_bound(min_z_.begin(), min_z_.end(), z - tau - max_z_extent_);
-    auto last = std::upper_bound(min_z_.begin(), min_z_.end(), z + tau);
-    std::vector<const TinyPatch*> result;
-    for (auto it = first; it != last; ++it) {
-        const TinyPatch& patch = patches_[static_cast<std::size_t>(it - min_z_.begin())];
-        if (patch.bounds.max.z >= z - tau) result.push_back(&patch);
-    }
-    return result;
+std::size_t PatchIndex::tiny_patch_count() const {
+    std::size_t count = 0;
+    subdivide_all(roots_, settings_, [&count](PatchPiece&&) { ++count; });
+    return count;
+}
+
+std::vector<TinyPatch> PatchIndex::all_tiny_patches() const {
+    std::vector<TinyPatch> all;
+    subdivide_all(roots_, settings_, [&all](PatchPiece&& piece) { all.push_back(to_tiny(std::move(piece))); });
+    return all;
+}
+
+std::vector<TinyPatch> PatchIndex::patches_near(double z) const {
+    Sweep sweep(*this);
+    std::vector<TinyPatch> near;
+    for (const TinyPatch* patch : sweep.advance_to(z)) near.push_back(*patch);
+    return near;
+}
+
+void PatchIndex::Sweep::restart() {
+    pending_.clear();
+    live_.clear();
+    next_root_ = 0;
+}
+
+void PatchIndex::Sweep::push_pending(PatchPiece piece) {
+    pending_.push_back(std::move(piece));
+    std::push_heap(pending_.begin(), pending_.end(), [](const PatchPiece& a, const PatchPiece& b) {
+        return a.bounds.min.z > b.bounds.min.z;
+    });
 }
 
 const std::vector<const TinyPatch*>& PatchIndex::Sweep::advance_to(double z) {
-    double tau = index_->settings_.tolerance_mm;
-    const std::vector<TinyPatch>& all = index_->patches_;
-    if (!started_ || z < last_z_) {
-        active_.clear();
-        next_ = 0;
-        started_ = true;
-    }
+    const SliceSettings& settings = index_->settings_;
+    const double below = z - settings.tolerance_mm;
+    const double above = z + settings.tolerance_mm;
+    if (!started_ || z < last_z_) restart();
+    started_ = true;
     last_z_ = z;
-    // Leave: patches entirely below the plane's band. Kept in min-z order.
-    std::erase_if(active_, [&](const TinyPatch* p) { return p->bounds.max.z < z - tau; });
-    // Enter: patches whose min z has come within the band.
-    while (next_ < all.size() && all[next_].bounds.min.z <= z + tau) {
-        if (all[next_].bounds.max.z >= z - tau) active_.push_back(&all[next_]);
-        ++next_;
+    // Leave: tiny patches entirely below the plane's band.
+    std::erase_if(live_, [below](const std::unique_ptr<TinyPatch>& p) { return p->bounds.max.z < below; });
+    // Enter: Bezier patches the band has reached.
+    const std::vector<PatchPiece>& roots = index_->roots_;
+    while (next_root_ < roots.size() && roots[next_root_].bounds.min.z <= above)
+        push_pending(roots[next_root_++]);
+    // Halve what the band reaches; a piece already below it is never needed again.
+    const auto higher_min = [](const PatchPiece& a, const PatchPiece& b) {
+        return a.bounds.min.z > b.bounds.min.z;
+    };
+    while (!pending_.empty() && pending_.front().bounds.min.z <= above) {
+        std::pop_heap(pending_.begin(), pending_.end(), higher_min);
+        PatchPiece piece = std::move(pending_.back());
+        pending_.pop_back();
+        if (piece.bounds.max.z < below) continue;
+        if (is_tiny(piece, settings)) {
+            live_.push_back(std::make_unique<TinyPatch>(to_tiny(std::move(piece))));
+            continue;
+        }
+        auto halves = halve(piece, settings);
+        push_pending(std::move(halves.first));
+        push_pending(std::move(halves.second));
     }
+    active_.clear();
+    for (const auto& patch : live_) active_.push_back(patch.get());
+    std::sort(active_.begin(), active_.end(), lower_first);
     return active_;
 }
 
