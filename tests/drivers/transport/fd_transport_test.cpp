@@ -76,9 +76,7 @@ TEST_F(FdTransportTest, WritesInOrder) {
 TEST_F(FdTransportTest, UrgentBytesOvertakeTheQueueButNeverSplitAChunk) {
     start();
     // Nobody reads the master yet, so the pty fills and the queue backs up.
-    std::vector<std::string> chunks;
-    for (char c = 'a'; c < 'a' + 12; ++c) chunks.push_back(std::string(16384, c));
-    for (const std::string& chunk : chunks) port->write(chunk);
+    for (char c = 'a'; c < 'a' + 12; ++c) port->write(std::string(16384, c));
     io.restart();
     io.run_for(20ms);
     ASSERT_GT(port->pending_bytes(), 16384u);
@@ -98,7 +96,7 @@ TEST_F(FdTransportTest, UrgentBytesOvertakeTheQueueButNeverSplitAChunk) {
     EXPECT_LT(urgent, 11u * 16384) << "the urgent bytes did not overtake the queue";
     std::string rest = seen.substr(0, urgent) + seen.substr(urgent + 5);
     std::string expected;
-    for (const std::string& chunk : chunks) expected += chunk;
+    for (char c = 'a'; c < 'a' + 12; ++c) expected.append(16384, c);
     EXPECT_EQ(rest, expected);
 }
 
