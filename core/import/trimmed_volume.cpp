@@ -5,7 +5,8 @@
 // has no trim). With G(u, v) = ∫ from u_min to u of g(s, v) ds, Green's
 // theorem gives ∬_D g du dv = ∮_∂D G dv. G is integrated knot span by knot
 // span (g is smooth inside a span), the loop integral segment by segment (the
-// loops are polylines in (u, v)); segments along u (dv = 0) cost nothing.
+// loops are polylines in (u, v)) and within each segment between the knot
+// lines it crosses; segments along u (dv = 0) cost nothing.
 // Outside the surface's parameter rectangle g counts as 0, so a loop that
 // strays past the domain edge adds nothing there.
 #include "core/import/trimmed_volume.hpp"
@@ -59,6 +60,8 @@ public:
         for (double k : s.knots_u)
             if (k > breaks_.back() && k < s.u_max()) breaks_.push_back(k);
         breaks_.push_back(s.u_max());
+        for (double k : s.knots_v)
+            if (k > s.v_min() && k < s.v_max() && (v_knots_.empty() || k > v_knots_.back())) v_knots_.push_back(k);
     }
 
     // ∮ G dv along one closed loop.
@@ -67,12 +70,25 @@ public:
         for (std::size_t i = 0, n = points.size(); i < n; ++i) {
             const Vec2 a = points[i], b = points[(i + 1) % n];
             if (b.y == a.y) continue;
-            double segment = 0;
-            for (std::size_t k = 0; k < rule_.nodes.size(); ++k) {
-                const Vec2 p = a + (b - a) * rule_.nodes[k];
-                segment += rule_.weights[k] * antiderivative(p.x, p.y);
+            // Piece by piece between the knot lines the segment crosses.
+            std::vector<double> cuts{0, 1};
+            auto add_cuts = [&](const std::vector<double>& knots, double from, double to) {
+                for (double k : knots)
+                    if ((k - from) * (k - to) < 0) cuts.push_back((k - from) / (to - from));
+            };
+            add_cuts(v_knots_, a.y, b.y);
+            if (b.x != a.x) add_cuts(breaks_, a.x, b.x);
+            std::sort(cuts.begin(), cuts.end());
+            for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+                const double lo = cuts[c], hi = cuts[c + 1];
+                if (hi <= lo) continue;
+                double piece = 0;
+                for (std::size_t k = 0; k < rule_.nodes.size(); ++k) {
+                    const Vec2 p = a + (b - a) * (lo + (hi - lo) * rule_.nodes[k]);
+                    piece += rule_.weights[k] * antiderivative(p.x, p.y);
+                }
+                sum += piece * (hi - lo) * (b.y - a.y);
             }
-            sum += segment * (b.y - a.y);
         }
         return sum;
     }
@@ -101,7 +117,8 @@ private:
 
     const Face& face_;
     const GaussRule& rule_;
-    std::vector<double> breaks_;  // the distinct u knots of the domain
+    std::vector<double> breaks_;   // the distinct u knots of the domain
+    std::vector<double> v_knots_;  // the distinct interior v knots
 };
 
 }  // namespace
