@@ -210,8 +210,8 @@ int run(const std::vector<std::string>& args) {
     std::cerr << "lamina slice: " << request.model_path << ": " << totals.layers << " layers, " << totals.regions
               << " regions, " << totals.touches << " touches, " << totals.warnings + import_warnings.size()
               << " warnings, " << number(seconds) << " s (tolerance " << number(request.settings.tolerance_mm)
-              << " mm, layer height " << number(request.settings.layer_height_mm) << " mm, " << index.tiny_patch_count()
-              << " tiny patches)\n";
+              << " mm, layer height " << number(request.settings.layer_height_mm) << " mm, " << index.bezier_patch_count()
+              << " Bezier patches)\n";
     return 0;
 }
 

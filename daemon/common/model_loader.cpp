@@ -49,7 +49,7 @@ Model load_model_file(const std::string& path, std::vector<std::string>* warning
     }
     if (extension == ".stl") {
         const std::string name = std::filesystem::path(path).stem().string();
-        MeshImport mesh = mesh_to_model(parse_stl(read_file(path), path), name);
+        MeshImport mesh = mesh_to_model(parse_stl(read_file(path), path), name, {options.tolerance_mm / 4});
         keep(std::move(mesh.warnings));
         return std::move(mesh.model);
     }

@@ -16,7 +16,7 @@
 namespace lamina {
 
 struct ModelLoadOptions {
-    double tolerance_mm = 0.02;  // τ: trim loops of imported faces are discretised within τ/10
+    double tolerance_mm = 0.02;  // τ: trim loops of imported faces are discretised within τ/10; STL corners closer than τ/4 are welded
 };
 
 // Warnings from the importers (an open shell, repaired mesh facets, a face

@@ -5,14 +5,10 @@
 // (VmHWM) of the laminad process is read once the model is loaded and again
 // at the end of the print.
 //
-// What printing adds (the look-ahead window, the queue, the link) must not
-// grow with the height: that test runs. The whole peak does grow today,
-// because core/slice's PatchIndex subdivides the whole model up front into
-// tiny patches no taller than a layer, so their number is proportional to
-// the height (a 24 × 24 × 10 mm column: 20,064 tiny patches; 40 mm: 58,464,
-// about 380 bytes each). The criterion (whole peaks within 10%) is
-// kept below as a disabled test, to be enabled once the index subdivides
-// lazily as the slicing plane moves up.
+// Both must hold: the whole peak within 10%, and what printing adds (the
+// look-ahead window, the queue, the link) no larger for the taller model. The
+// patch index subdivides lazily as the slicing plane moves up, so it holds the
+// tiny patches of the band near the plane, not of the whole model.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,23 +66,19 @@ void report(const PrintMemory& normal, const PrintMemory& tall) {
     EXPECT_GT(tall.lines, 3 * normal.lines);
 }
 
-TEST(LookaheadMemory, PrintingAModelFourTimesTallerAddsNoMoreMemory) {
-    PrintMemory normal = print_column(10);
-    PrintMemory tall = print_column(40);
-    report(normal, tall);
-    // Keeping every line or layer of the tall print would add megabytes here.
-    long long added_normal = normal.peak_kib - normal.loaded_kib, added_tall = tall.peak_kib - tall.loaded_kib;
-    EXPECT_LT(std::abs(added_tall - added_normal), normal.peak_kib / 10)
-        << "printing the taller model added " << added_tall << " KiB, the normal one " << added_normal << " KiB";
-}
-
-TEST(LookaheadMemory, DISABLED_APrintFourTimesTallerPeaksWithinTenPercentOfTheMemory) {
+// The patch index holds only the band near the plane and the look-ahead queue
+// only its layers, so neither what loading costs nor what printing adds may
+// grow with the model's height.
+TEST(LookaheadMemory, APrintFourTimesTallerPeaksWithinTenPercentOfTheMemory) {
     PrintMemory normal = print_column(10);
     PrintMemory tall = print_column(40);
     report(normal, tall);
     double difference = std::abs(static_cast<double>(tall.peak_kib - normal.peak_kib)) / static_cast<double>(normal.peak_kib);
     EXPECT_LT(difference, 0.10) << "peak memory grew with the model's height: " << normal.peak_kib << " KiB → "
                                 << tall.peak_kib << " KiB";
+    long long added_normal = normal.peak_kib - normal.loaded_kib, added_tall = tall.peak_kib - tall.loaded_kib;
+    EXPECT_LT(std::abs(added_tall - added_normal), normal.peak_kib / 10)
+        << "printing the taller model added " << added_tall << " KiB, the normal one " << added_normal << " KiB";
 }
 
 }  // namespace
