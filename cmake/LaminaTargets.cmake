@@ -83,9 +83,11 @@ function(lamina_add_test_suite name)
   # GoogleTest and the standard headers are most of what a test file parses:
   # precompiled once per suite they cut its compile time to about a third.
   # (nlohmann/json stays out: in a PCH it costs more instantiation than it saves.)
-  # GCC 12 at -O3 then reports -Warray-bounds false positives inside std::string
-  # (GCC bug 105651 and friends) in test files; the library code keeps the warning.
-  target_compile_options(${name} PRIVATE -Wno-array-bounds)
+  # Precompiled, the standard headers lose their system-header shelter, and GCC 12
+  # at -O3 reports its known false positives inside std::string (GCC bug 105651
+  # and friends) at test lines; the library code keeps these warnings.
+  target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow
+                         -Wno-stringop-overread -Wno-restrict)
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <chrono> <cmath>
                             <filesystem> <fstream> <functional> <map> <memory> <numbers>
                             <optional> <sstream> <string> <vector>)
