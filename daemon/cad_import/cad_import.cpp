@@ -142,6 +142,28 @@ std::vector<TopoDS_Shape> sew_into_solids(const TopoDS_Shape& shape, const std::
     return bodies;
 }
 
+// Faces OpenCASCADE turned against the file's face sense, while the rest of
+// their shell agrees with the file, are trimmed on the wrong side of their
+// loops: Lamina follows the file (one-loop faces; others are only warned of).
+void retrim_faces_against_file(Body& body, const std::string& name, const std::vector<int>& against_file,
+                               const std::vector<TopoDS_Face>& occt_faces, int first_face,
+                               const CadImportOptions& options, std::vector<std::string>& warnings) {
+    for (int index : against_file) {
+        Face& face = body.faces[static_cast<std::size_t>(index)];
+        if (face.trim.size() != 1) {
+            warnings.push_back("body '" + name + "' face " + std::to_string(index) +
+                               ": OpenCASCADE turned it against the file's face sense: it may be trimmed on the wrong side");
+            continue;
+        }
+        face = cad::convert_face(occt_faces[static_cast<std::size_t>(index - first_face)], options.trim_chord_error_mm,
+                                 "body '" + name + "' face " + std::to_string(index), cad::SurfaceExtent::whole_surface);
+        trim_to_other_side(face);
+        warnings.push_back("body '" + name + "' face " + std::to_string(index) +
+                           ": OpenCASCADE turned it against the file's face sense and trimmed it on the "
+                           "wrong side of its loops; Lamina follows the file");
+    }
+}
+
 }  // namespace
 
 bool is_cad_file(const std::string& path) {
@@ -177,42 +199,33 @@ CadImport import_cad_file(const std::string& path, const CadImportOptions& optio
             Body body;
             body.name = name;
             int face_index = 0;
-            std::vector<TopoDS_Face> occt_faces;
-            std::vector<int> against_file;  // faces OpenCASCADE turned against the file's sense
-            int with_sense = 0;
-            for (TopExp_Explorer f(bodies[b], TopAbs_FACE); f.More(); f.Next(), ++face_index) {
-                const TopoDS_Face occt_face = TopoDS::Face(f.Current());
-                const std::string where = "'" + path + "' body '" + name + "' face " + std::to_string(face_index);
-                body.faces.push_back(cad::convert_face(occt_face, options.trim_chord_error_mm, where));
-                occt_faces.push_back(occt_face);
-                if (!read.is_step) continue;
-                if (const auto same_sense = cad::step_same_sense(*read.reader, occt_face)) {
-                    ++with_sense;
-                    if (*same_sense != (occt_face.Orientation() == TopAbs_FORWARD))
-                        against_file.push_back(face_index);
-                }
-            }
-            // A whole shell turned over is OpenCASCADE orienting the solid;
-            // single faces turned against their neighbours are a wrong trim.
-            if (!against_file.empty() && static_cast<int>(against_file.size()) < with_sense) {
-                for (int index : against_file) {
-                    Face& face = body.faces[static_cast<std::size_t>(index)];
-                    if (face.trim.size() != 1) {
-                        result.warnings.push_back(
-                            "body '" + name + "' face " + std::to_string(index) +
-                            ": OpenCASCADE turned it against the file's face sense: it may be trimmed on the wrong side");
-                        continue;
+            // The face-sense check is made shell by shell: a void's shell is
+            // turned over as a whole (BREP_WITH_VOIDS), which is the solid's
+            // orientation, not a wrong trim; single faces turned against the
+            // rest of their shell are.
+            std::vector<TopoDS_Shape> shells;
+            for (TopExp_Explorer s(bodies[b], TopAbs_SHELL); s.More(); s.Next()) shells.push_back(s.Current());
+            if (shells.empty()) shells.push_back(bodies[b]);
+            for (const TopoDS_Shape& shell : shells) {
+                std::vector<int> against_file;  // faces OpenCASCADE turned against the file's sense
+                std::vector<TopoDS_Face> occt_faces;
+                int with_sense = 0;
+                for (TopExp_Explorer f(shell, TopAbs_FACE); f.More(); f.Next(), ++face_index) {
+                    const TopoDS_Face occt_face = TopoDS::Face(f.Current());
+                    const std::string where = "'" + path + "' body '" + name + "' face " + std::to_string(face_index);
+                    body.faces.push_back(cad::convert_face(occt_face, options.trim_chord_error_mm, where));
+                    occt_faces.push_back(occt_face);
+                    if (!read.is_step) continue;
+                    if (const auto same_sense = cad::step_same_sense(*read.reader, occt_face)) {
+                        ++with_sense;
+                        if (*same_sense != (occt_face.Orientation() == TopAbs_FORWARD))
+                            against_file.push_back(face_index);
                     }
-                    face = cad::convert_face(occt_faces[static_cast<std::size_t>(index)],
-                                             options.trim_chord_error_mm,
-                                             "body '" + name + "' face " + std::to_string(index),
-                                             cad::SurfaceExtent::whole_surface);
-                    trim_to_other_side(face);
-                    result.warnings.push_back(
-                        "body '" + name + "' face " + std::to_string(index) +
-                        ": OpenCASCADE turned it against the file's face sense and trimmed it on the "
-                        "wrong side of its loops; Lamina follows the file");
                 }
+                const int first_face = face_index - static_cast<int>(occt_faces.size());
+                if (!against_file.empty() && static_cast<int>(against_file.size()) < with_sense)
+                    retrim_faces_against_file(body, name, against_file, occt_faces, first_face, options,
+                                              result.warnings);
             }
             ImportedSolidReport report;
             report.name = name;

@@ -292,33 +292,23 @@ std::string trip_name(const ::testing::TestParamInfo<RoundTrip>& trip) { return 
 
 INSTANTIATE_TEST_SUITE_P(ExampleSolids, StepRoundTripImport,
                          ::testing::ValuesIn(round_trips({"sphere", "torus", "cone", "cylinder", "box",
-                                                          "stepped_one_body", "two_spheres"})),
+                                                          "stepped_one_body", "two_spheres", "hollow_sphere"})),
                          trip_name);
-INSTANTIATE_TEST_SUITE_P(ExampleSolids, StepRoundTripLayers, ::testing::ValuesIn(round_trips({"box", "stepped_one_body"})),
-                         trip_name);
-
-// Known to fail today, kept visible rather than deleted (issue 7 stays open;
-// reported to the lead). Imported faces keep a trim loop that runs along the
-// edges of their own (u, v) domain, and inside_trim (core/slice/trim_region)
-// counts a point on the u_max or v_max edge as outside: samples on a seam at
-// u = 2π or at a pole at v = v_max are dropped. So the sphere's top pole
-// (z = 40), the two spheres' and the hollow sphere's top poles, the torus'
-// touch circles and its outer seam circle (z = 5: the hole goes missing),
-// the cone's apex and its trimmed planar base (z = 0: no region at all) and
-// the cylinder's top line — its seam — (z = 20: no touch; z = 19.9: the
-// 2.8 mm band becomes an open contour and no region) are lost. The hollow
-// sphere's inner face (the void's shell, rightly REVERSED in the file) is
-// taken by import_cad_file for a face "OpenCASCADE turned against the file's
-// face sense" (the check counts faces per solid, not per shell) and trimmed
-// to the other side of its loop — a loop that covers its whole domain — so
-// the face becomes empty: the solid's faces bound 33,645 mm³, not
-// OpenCASCADE's 19,373 (warned), and the void is missing from every layer.
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, StepRoundTripImport, ::testing::ValuesIn(round_trips({"hollow_sphere"})),
-                         trip_name);
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, StepRoundTripLayers,
-                         ::testing::ValuesIn(round_trips({"sphere", "torus", "cone", "cylinder", "two_spheres",
+INSTANTIATE_TEST_SUITE_P(ExampleSolids, StepRoundTripLayers,
+                         ::testing::ValuesIn(round_trips({"sphere", "box", "stepped_one_body", "two_spheres",
                                                           "hollow_sphere"})),
                          trip_name);
+
+// Known to fail today, kept visible rather than deleted (issue 7 stays open).
+// Fixed since they were written: samples on a trim loop's edge (a seam at
+// u = 2π, a pole at v = v_max) are kept (core/slice/trim_region), and the
+// face-sense check runs shell by shell, so a void's shell turned over as a
+// whole (the hollow sphere) is no longer "trimmed on the wrong side". Still
+// wrong: the torus's curve touches at z = 0 and z = 10 are not reported; the
+// cone's circular planar base gives no region at z = 0 and its apex no touch
+// at z = 30; the cylinder on its side loses a region at one of its heights.
+INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, StepRoundTripLayers,
+                         ::testing::ValuesIn(round_trips({"torus", "cone", "cylinder"})), trip_name);
 
 }  // namespace
 }  // namespace lamina
