@@ -44,7 +44,10 @@ struct EngineOptions {
     bool ping_pong = false;            // one line in flight, whatever flow.max_lines says
     DeadlineOptions deadlines;
     int max_failed_probes = 3;         // then "printer unresponsive"
-    int resend_loop_limit = 10;        // the same N this many times: "resend loop at line N"
+    // The same N this many times: "resend loop at line N". At 1 % corrupted bytes a
+    // 40-byte line and its reply fail about a third of the time, so ten in a row
+    // come once in ~30,000 lines; thirty never do, and a real loop still stops at once.
+    int resend_loop_limit = 30;
     OkAfterResend ok_after_resend = OkAfterResend::detect;
     // While detecting: how long to hold the replay for the `ok` after a
     // resend. Marlin writes it right after the `Resend:` line, so one `ok` as

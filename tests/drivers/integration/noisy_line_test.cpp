@@ -35,7 +35,7 @@ TEST_P(NoisyLine, EveryLineIsExecutedExactlyOnceInOrder) {
     // At 2% per byte, 41% of these 27-byte lines arrive corrupted, so the
     // same line failing 10 times in a row (the default cut-off) is expected
     // once in ~7,700 lines: genuine, not a loop. 30 in a row: 2e-12 a line.
-    options.engine.resend_loop_limit = 30;
+    options.engine.resend_loop_limit = 30;  // (the default)
     LinkHarness harness(mock, options);
     ASSERT_EQ(harness.connect(), "");
     const std::vector<std::string> program = short_moves(line_count);

@@ -380,14 +380,14 @@ TEST(DeliveryEngine, StopsAResendLoop) {
     ListSource source(moves(3));
     h.engine.start(source, h.now);
     h.reply("ok");
-    for (int i = 0; i < 10 && !h.failure; ++i) {
+    for (int i = 0; i < 30 && !h.failure; ++i) {
         h.reply("Error:checksum mismatch, Last Line: 0");
         h.reply("Resend: 1");
         h.reply("ok");
     }
     ASSERT_TRUE(h.failure);
     EXPECT_EQ(h.failure->reason, "resend loop at line 1");
-    EXPECT_EQ(h.times_sent(1), 10);
+    EXPECT_EQ(h.times_sent(1), 30);
     EXPECT_EQ(h.engine.state(), StreamState::failed);
 }
 
