@@ -60,6 +60,13 @@ public:
         return n;
     }
 
+    bool boolean(const json& object, const std::string& key, const std::string& path, bool fallback) const {
+        if (!object.contains(key)) return fallback;
+        const json& value = object.at(key);
+        if (!value.is_boolean()) fail(path, "must be true or false");
+        return value.get<bool>();
+    }
+
     double number(const json& object, const std::string& key, const std::string& path,
                   double fallback, double lo, double hi) const {
         if (!object.contains(key)) return fallback;
@@ -100,7 +107,7 @@ MockPrinterConfig read_mock(const Reader& r, const json& object) {
 }
 
 PrinterConfig read_printer(const Reader& r, const json& object) {
-    r.refuse_unknown(object, "printer.", {"port", "baud", "profile", "material", "window", "mock"});
+    r.refuse_unknown(object, "printer.", {"port", "baud", "profile", "material", "window", "reconnect", "mock"});
     PrinterConfig printer;
     printer.port = r.text(object, "port", "printer.port", printer.port);
     if (printer.port != "auto" && printer.port != "mock" && printer.port.front() != '/')
@@ -113,6 +120,7 @@ PrinterConfig read_printer(const Reader& r, const json& object) {
     printer.profile = r.text(object, "profile", "printer.profile", printer.profile);
     printer.material = r.text(object, "material", "printer.material", printer.material);
     printer.window = static_cast<int>(r.integer(object, "window", "printer.window", printer.window, 1, 64));
+    printer.reconnect = r.boolean(object, "reconnect", "printer.reconnect", printer.reconnect);
     if (object.contains("mock")) printer.mock = read_mock(r, object.at("mock"));
     return printer;
 }

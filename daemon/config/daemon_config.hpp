@@ -27,6 +27,10 @@ struct PrinterConfig {
     std::string profile = "generic-i3";  // a profile name from config/ or a file path
     std::string material = "pla";        // a material profile name or a file path
     int window = 3;                      // lines in flight (Marlin BUFSIZE − 1)
+    // After the port vanished (USB unplug, board power-cycled): reopen it,
+    // or the port now carrying the same board, with back-off. An interrupted
+    // job stays failed; reconnecting only makes the printer usable again.
+    bool reconnect = true;
     MockPrinterConfig mock;
 };
 

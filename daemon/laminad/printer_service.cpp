@@ -1,6 +1,7 @@
 // See printer_service.hpp.
 #include "daemon/laminad/printer_service.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 #include <asio/post.hpp>
@@ -9,6 +10,7 @@
 #include "drivers/link/stream_state.hpp"
 #include "drivers/transport/serial_port.hpp"
 #include "drivers/usb/port_discovery.hpp"
+#include "drivers/usb/port_lookup.hpp"
 
 namespace lamina {
 
@@ -58,6 +60,16 @@ link::LinkCallbacks PrinterService::link_callbacks() {
             asio::post(io_, [this, reason] { events_.job_failed(reason); });
         }
     };
+    c.reconnect_scheduled = [](int attempt, std::chrono::milliseconds delay, const std::string& why) {
+        const std::string text = "reconnect attempt " + std::to_string(attempt) + " in " +
+                                 std::to_string(delay.count()) + " ms (" + why + ")";
+        if (attempt == 1) log_warning("printer", text);
+        else log_debug("printer", text);
+    };
+    c.reconnected = [this] {
+        log_info("printer", "reconnected: " + link_->describe());
+        if (events_.link_changed) events_.link_changed(info());
+    };
     c.log = [](const std::string& message) { log_debug("link", message); };
     return c;
 }
@@ -102,9 +114,11 @@ void PrinterService::connect(std::optional<std::string> port, std::optional<unsi
     std::string error;
     std::string path = resolve_port(port.value_or(config_.port), error);
     if (path.empty()) return done(error);
-    std::unique_ptr<Transport> transport;
+    // Opened here first, so a wrong port leaves the current link as it was.
+    link::TransportOpener opener = opener_for(path);
+    auto first = std::make_shared<std::unique_ptr<Transport>>();
     try {
-        transport = open_serial_port(io_, SerialOptions{path, baud_, DtrPolicy::keep});
+        *first = opener();
     } catch (const std::exception& e) {
         return done(e.what());
     }
@@ -112,14 +126,59 @@ void PrinterService::connect(std::optional<std::string> port, std::optional<unsi
     if (link_) link_->disconnect();
     link::LinkOptions options;
     options.engine.flow.max_lines = config_.window;
+    // The built-in mock lives in this process: once gone, it is not coming back.
+    options.reconnect.enabled = config_.reconnect && !(mock_ && path == mock_->pty_path());
     link_ = std::make_unique<link::PrinterLink>(io_, options, link_callbacks());
     connecting_ = true;
-    link_->connect(std::move(transport), [this, done](const std::string& failure) {
+    auto reopen = [first, opener]() -> std::unique_ptr<Transport> {
+        if (*first) return std::move(*first);
+        return opener();
+    };
+    link_->connect(reopen, [this, done](const std::string& failure) {
         connecting_ = false;
         if (failure.empty()) log_info("printer", "connected: " + link_->describe());
         else log_error("printer", "cannot connect to " + port_ + ": " + failure);
         done(failure);
     });
+}
+
+namespace {
+std::string canonical_or_same(const std::string& path) {
+    std::error_code ignored;
+    std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ignored);
+    return resolved.empty() ? path : resolved.string();
+}
+
+// The USB identity of the board on `path`, if it has a serial number.
+std::optional<UsbIdentity> identity_of(const std::string& path) {
+    try {
+        const std::string wanted = canonical_or_same(path);
+        for (const DiscoveredPort& port : discover_ports().ports)
+            if (canonical_or_same(port.port.path) == wanted) return usb_identity(port);
+    } catch (const std::exception& e) {
+        log_debug("printer", std::string("no USB identity for ") + path + ": " + e.what());
+    }
+    return std::nullopt;
+}
+}  // namespace
+
+link::TransportOpener PrinterService::opener_for(const std::string& path) {
+    std::optional<UsbIdentity> identity = identity_of(path);
+    auto current = std::make_shared<std::string>(path);
+    return [this, identity, current]() -> std::unique_ptr<Transport> {
+        try {
+            return open_serial_port(io_, SerialOptions{*current, baud_, DtrPolicy::keep});
+        } catch (const std::exception&) {
+            if (!identity) throw;
+            std::optional<std::string> moved = find_port_by_identity(discover_ports().ports, *identity);
+            if (!moved || canonical_or_same(*moved) == canonical_or_same(*current)) throw;
+            auto transport = open_serial_port(io_, SerialOptions{*moved, baud_, DtrPolicy::keep});
+            log_info("printer", "the board moved from " + *current + " to " + *moved);
+            *current = *moved;
+            port_ = *moved;
+            return transport;
+        }
+    };
 }
 
 void PrinterService::disconnect() {

@@ -62,6 +62,9 @@ public:
 
 private:
     std::string resolve_port(const std::string& wanted, std::string& error);
+    // How the link (re)opens the port: the current path, or — once that is
+    // gone — the port now carrying the same USB board (VID:PID and serial).
+    link::TransportOpener opener_for(const std::string& path);
     link::LinkCallbacks link_callbacks();
 
     asio::io_context& io_;

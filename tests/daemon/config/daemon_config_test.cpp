@@ -26,6 +26,7 @@ TEST(DaemonConfig, TheDocumentedDefaultFileParsesToTheDocumentedValues) {
     EXPECT_EQ(c.printer.baud, 115200u);
     EXPECT_EQ(c.printer.profile, "generic-i3");
     EXPECT_EQ(c.printer.window, 3);
+    EXPECT_TRUE(c.printer.reconnect);
     EXPECT_EQ(c.socket, "/run/lamina/control.sock");
     EXPECT_EQ(c.models_dir, "/var/lib/lamina/models");
     EXPECT_EQ(c.state_dir, "/var/lib/lamina");
@@ -51,6 +52,8 @@ TEST(DaemonConfig, EveryValueIsChecked) {
     EXPECT_NE(error_of(R"({"printer": {"baud": "fast"}})").find("printer.baud: must be an integer"), std::string::npos);
     EXPECT_NE(error_of(R"({"printer": {"port": "ttyUSB0"}})").find("printer.port"), std::string::npos);
     EXPECT_NE(error_of(R"({"printer": {"window": 0}})").find("printer.window: 0 is out of range"), std::string::npos);
+    EXPECT_NE(error_of(R"({"printer": {"reconnect": "yes"}})").find("printer.reconnect: must be true or false"),
+              std::string::npos);
     EXPECT_NE(error_of(R"({"lookahead_layers": 0})").find("lookahead_layers"), std::string::npos);
     EXPECT_NE(error_of(R"({"log_level": "loud"})").find("log_level: 'loud'"), std::string::npos);
     EXPECT_NE(error_of(R"({"socket": ""})").find("socket: must not be empty"), std::string::npos);
@@ -100,6 +103,7 @@ TEST(DaemonConfig, TheSchemaDocumentsEveryKeyWithTheLoadersDefault) {
     EXPECT_EQ(documented.printer.profile, built_in.printer.profile);
     EXPECT_EQ(documented.printer.material, built_in.printer.material);
     EXPECT_EQ(documented.printer.window, built_in.printer.window);
+    EXPECT_EQ(documented.printer.reconnect, built_in.printer.reconnect);
     EXPECT_EQ(documented.printer.mock.speed_factor, built_in.printer.mock.speed_factor);
     EXPECT_EQ(documented.printer.mock.faults, built_in.printer.mock.faults);
     EXPECT_EQ(documented.socket, built_in.socket);
