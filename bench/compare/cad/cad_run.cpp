@@ -10,6 +10,7 @@
 
 #include "bench/compare/cad/occt_shape.hpp"
 #include "bench/compare/lib/cpu_clock.hpp"
+#include "bench/compare/lib/layer_sweep.hpp"
 #include "bench/compare/lib/polygon_score.hpp"
 #include "bench/compare/lib/triangle_slicer.hpp"
 #include "core/slice/layer_slicer.hpp"
@@ -23,11 +24,6 @@ namespace {
 constexpr double kExactChord = 1e-4;
 // More planar heights than this are thinned to this many, evenly spread.
 constexpr std::size_t kMaxTouchHeights = 6;
-
-struct Height {
-    double z;
-    HeightKind kind;
-};
 
 std::vector<Height> heights_of(const OcctShape& shape) {
     std::vector<double> planar = shape.horizontal_face_heights();
@@ -48,23 +44,6 @@ std::vector<Height> heights_of(const OcctShape& shape) {
     for (int k : {1, 3, 6, 8}) out.push_back({b.min.z + (b.max.z - b.min.z) * (k + 0.5 + 0.0137) / 10.25, HeightKind::ordinary});
     std::sort(out.begin(), out.end(), [](const Height& a, const Height& c) { return a.z < c.z; });
     return out;
-}
-
-Row scored_row(const std::string& model, Method method, double tolerance, const Height& h, const Layer& layer,
-               const PolygonSection& exact, double ms) {
-    const LayerScore score = score_against_polygons(layer, exact, tolerance);
-    Row row;
-    row.model = model;
-    row.method = method;
-    row.tolerance = tolerance;
-    row.z = h.z;
-    row.kind = h.kind;
-    row.topology_errors = score.topology_errors;
-    row.hausdorff = score.hausdorff;
-    row.area_error = score.area_error;
-    row.exact_area = score.exact_area;
-    row.layer_ms = ms;
-    return row;
 }
 
 // The polygon section as curves made of segments, for the pictures.
@@ -105,52 +84,57 @@ private:
     std::map<long long, PolygonSection> sections_;
 };
 
+LayerScore score(const Layer& layer, const PolygonSection& exact, double tolerance) {
+    return score_against_polygons(layer, exact, tolerance);
+}
+
 void run_tessellation(const Plan& plan, const std::string& name, const OcctShape& shape, double t,
-                      const std::vector<Height>& heights, const std::map<double, PolygonSection>& exact,
+                      const std::vector<Height>& heights, const std::vector<PolygonSection>& exact,
                       SectionCache& cache, RunResult& result, bool verbose) {
     const double t0 = thread_cpu_ms();
     const std::vector<Triangle> mesh = shape.mesh(t);
     const TriangleSlicer slicer(mesh, std::max(4 * t, 0.05));
-    result.preparations.push_back({name, Method::tessellation, t, slicer.triangle_count(), 0, thread_cpu_ms() - t0});
-    for (const Height& h : heights) {
-        const double t1 = thread_cpu_ms();
-        Layer layer = slicer.slice(h.z);
-        const double ms = thread_cpu_ms() - t1;
-        result.rows.push_back(scored_row(name, Method::tessellation, t, h, layer, exact.at(h.z), ms));
-        if (h.kind == HeightKind::touch && t == kPictureChord)
-            result.kept.push_back({name, h.z, Method::tessellation, t, std::move(layer)});
-    }
+    const double prepare_ms = thread_cpu_ms() - t0;
+    result.preparations.push_back({name, Method::tessellation, t, slicer.triangle_count(), 0, prepare_ms});
+    result.costs.push_back({name, "prepare", Method::tessellation, t, prepare_ms});
+    sweep_heights({name, Method::tessellation, t, verbose}, heights, exact,
+                  [&slicer](double z) { return slicer.slice(z); }, score, result);
     if (verbose) std::fprintf(stderr, "  %s BRepMesh t=%g: %zu triangles\n", name.c_str(), t, slicer.triangle_count());
     if (plan.external) {
-        const LayerScorer score = [&cache](const Layer& layer, double tolerance) {
+        const LayerScorer scorer = [&cache](const Layer& layer, double tolerance) {
             return score_against_polygons(layer, cache.at(layer.z), tolerance);
         };
-        plan.external(name, t, mesh, score, result);
+        const double t1 = thread_cpu_ms();
+        plan.external(name, t, mesh, scorer, result);
+        result.costs.push_back({name, "other slicers", Method::tessellation, t, thread_cpu_ms() - t1});
     }
 }
 
-void run_point_based(const CadModelFile& file, double tau, const std::vector<Height>& heights,
-                     const std::map<double, PolygonSection>& exact, RunResult& result, bool verbose) {
-    const SliceSettings settings{tau, 0.2};
+// One import for every τ: its trim loops are discretised within a tenth of
+// the finest τ, so they are within a tenth of every τ of the plan.
+void run_point_based(const Plan& plan, const CadModelFile& file, const std::vector<Height>& heights,
+                     const std::vector<PolygonSection>& exact, RunResult& result, bool verbose) {
+    if (plan.point_tolerances.empty()) return;
+    const double finest = *std::min_element(plan.point_tolerances.begin(), plan.point_tolerances.end());
     const double t0 = thread_cpu_ms();
-    const CadImport imported = import_cad_file(file.path, {tau / 10});
-    const PatchIndex index = PatchIndex::build(imported.model, settings);
-    result.preparations.push_back({file.name, Method::point_based, tau, index.tiny_patch_count(),
-                                   index.bezier_patch_count(), thread_cpu_ms() - t0});
-    LayerSlicer slicer(index, settings);
-    for (const Height& h : heights) {
+    const CadImport imported = import_cad_file(file.path, {finest / 10});
+    const double import_ms = thread_cpu_ms() - t0;
+    result.costs.push_back({file.name, "import", Method::point_based, finest, import_ms});
+    for (double tau : plan.point_tolerances) {
+        const SliceSettings settings{tau, 0.2};
         const double t1 = thread_cpu_ms();
-        Layer layer = slicer.slice(h.z);
-        const double ms = thread_cpu_ms() - t1;
-        result.rows.push_back(scored_row(file.name, Method::point_based, tau, h, layer, exact.at(h.z), ms));
-        if (verbose && !result.rows.back().topology_errors.empty())
-            std::fprintf(stderr, "  %s point-based tau=%g z=%g: %s\n", file.name.c_str(), tau, h.z,
-                         result.rows.back().topology_errors.front().c_str());
-        if (h.kind == HeightKind::touch && tau == kPicturePoint)
-            result.kept.push_back({file.name, h.z, Method::point_based, tau, std::move(layer)});
+        const PatchIndex index = PatchIndex::build(imported.model, settings);
+        const double prepare_ms = thread_cpu_ms() - t1;
+        result.preparations.push_back({file.name, Method::point_based, tau, index.tiny_patch_count(),
+                                       index.bezier_patch_count(), import_ms + prepare_ms});
+        result.costs.push_back({file.name, "prepare", Method::point_based, tau, prepare_ms});
+        LayerSlicer slicer(index, settings);
+        sweep_heights({file.name, Method::point_based, tau, verbose}, heights, exact,
+                      [&slicer](double z) { return slicer.slice(z); }, score, result);
+        if (verbose)
+            std::fprintf(stderr, "  %s point-based tau=%g: %zu tiny patches\n", file.name.c_str(), tau,
+                         index.tiny_patch_count());
     }
-    if (verbose)
-        std::fprintf(stderr, "  %s point-based tau=%g: %zu tiny patches\n", file.name.c_str(), tau, index.tiny_patch_count());
 }
 
 }  // namespace
@@ -172,14 +156,16 @@ RunResult run_cad_model(const Plan& plan, const CadModelFile& file, bool verbose
         if (verbose) std::fprintf(stderr, "%s\n", file.name.c_str());
         const OcctShape shape(file.path);
         const std::vector<Height> heights = heights_of(shape);
-        std::map<double, PolygonSection> exact;
-        for (const Height& h : heights) exact.emplace(h.z, shape.section(h.z, kExactChord));
+        const double t0 = thread_cpu_ms();
+        std::vector<PolygonSection> exact;
+        for (const Height& h : heights) exact.push_back(shape.section(h.z, kExactChord));
+        result.costs.push_back({file.name, "exact sections", Method::tessellation, 0, thread_cpu_ms() - t0});
         SectionCache cache(shape);
         for (double t : plan.chord_tolerances)
             run_tessellation(plan, file.name, shape, t, heights, exact, cache, result, verbose);
-        for (double tau : plan.point_tolerances) run_point_based(file, tau, heights, exact, result, verbose);
-        for (const Height& h : heights)
-            if (h.kind == HeightKind::touch) result.exact_kept.emplace_back(file.name, as_exact_section(exact.at(h.z)));
+        run_point_based(plan, file, heights, exact, result, verbose);
+        for (std::size_t k = 0; k < heights.size(); ++k)
+            if (heights[k].kind == HeightKind::touch) result.exact_kept.emplace_back(file.name, as_exact_section(exact[k]));
     } catch (const std::exception& e) {
         failures.push_back(file.name + ": " + e.what());
         if (verbose) std::fprintf(stderr, "  %s failed: %s\n", file.name.c_str(), e.what());

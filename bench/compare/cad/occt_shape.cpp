@@ -67,7 +67,10 @@ std::vector<Loop> section_loops(const TopoDS_Shape& solid, double z, double chor
     BRepAlgoAPI_Section section(solid, gp_Pln(gp_Pnt(0, 0, z), gp::DZ()), Standard_False);
     section.SetNonDestructive(Standard_True);
     section.ComputePCurveOn1(Standard_False);
-    section.Approximation(Standard_True);
+    // The intersection lines as OpenCASCADE walks them (points on the face
+    // and the plane): its B-spline approximation of them can be off, e.g. a
+    // chord 0.03 mm from boxed_sphere's corner blend at z = -3.52.
+    section.Approximation(Standard_False);
     section.Build();
     std::vector<Loop> loops;
     if (!section.IsDone()) return loops;

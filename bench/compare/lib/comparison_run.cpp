@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "bench/compare/lib/cpu_clock.hpp"
+#include "bench/compare/lib/layer_sweep.hpp"
 #include "bench/compare/lib/triangle_slicer.hpp"
 #include "core/mesh/tessellation.hpp"
 #include "core/model/examples.hpp"
@@ -14,11 +15,6 @@
 
 namespace lamina::compare {
 namespace {
-
-struct Height {
-    double z;
-    HeightKind kind;
-};
 
 std::vector<Height> heights_of(testing::SolidKind solid) {
     std::vector<Height> out;
@@ -32,67 +28,51 @@ std::vector<Height> heights_of(testing::SolidKind solid) {
     return out;
 }
 
-Row scored_row(const std::string& model, Method method, double tolerance, const Height& h, const Layer& layer,
-               const testing::ExactSection& exact, double ms) {
-    const LayerScore score = score_layer(layer, exact, tolerance);
-    Row row;
-    row.model = model;
-    row.method = method;
-    row.tolerance = tolerance;
-    row.z = h.z;
-    row.kind = h.kind;
-    row.topology_errors = score.topology_errors;
-    row.hausdorff = score.hausdorff;
-    row.area_error = score.area_error;
-    row.exact_area = score.exact_area;
-    row.layer_ms = ms;
-    return row;
+// The model's heights with their exact sections, computed once for every cell.
+struct ModelHeights {
+    testing::SolidKind solid;
+    std::vector<Height> heights;
+    std::vector<testing::ExactSection> exact;
+};
+
+LayerScore score(const Layer& layer, const testing::ExactSection& exact, double tolerance) {
+    return score_layer(layer, exact, tolerance);
 }
 
-void run_tessellation(const std::string& name, testing::SolidKind solid, const Model& model, double t,
-                      const Plan& plan, RunResult& result, bool verbose) {
+void run_tessellation(const std::string& name, const ModelHeights& m, const Model& model, double t, const Plan& plan,
+                      RunResult& result, bool verbose) {
     const double t0 = thread_cpu_ms();
     const Tessellation mesh = tessellate(model, t);
     const TriangleSlicer slicer(mesh.triangles, std::max(4 * t, 0.05));
-    result.preparations.push_back({name, Method::tessellation, t, slicer.triangle_count(), 0, thread_cpu_ms() - t0});
-    for (const Height& h : heights_of(solid)) {
-        const double t1 = thread_cpu_ms();
-        Layer layer = slicer.slice(h.z);
-        const double ms = thread_cpu_ms() - t1;
-        const testing::ExactSection exact = testing::exact_section(solid, h.z);
-        result.rows.push_back(scored_row(name, Method::tessellation, t, h, layer, exact, ms));
-        if (h.kind == HeightKind::touch && t == kPictureChord)
-            result.kept.push_back({name, h.z, Method::tessellation, t, std::move(layer)});
-    }
+    const double prepare_ms = thread_cpu_ms() - t0;
+    result.preparations.push_back({name, Method::tessellation, t, slicer.triangle_count(), 0, prepare_ms});
+    result.costs.push_back({name, "prepare", Method::tessellation, t, prepare_ms});
+    sweep_heights({name, Method::tessellation, t, verbose}, m.heights, m.exact,
+                  [&slicer](double z) { return slicer.slice(z); }, score, result);
     if (verbose) std::fprintf(stderr, "  %s tessellation t=%g: %zu triangles\n", name.c_str(), t, slicer.triangle_count());
     if (plan.external) {
-        const LayerScorer score = [solid](const Layer& layer, double tolerance) {
+        const testing::SolidKind solid = m.solid;
+        const LayerScorer scorer = [solid](const Layer& layer, double tolerance) {
             return score_layer(layer, testing::exact_section(solid, layer.z), tolerance);
         };
-        plan.external(name, t, mesh.triangles, score, result);
+        const double t1 = thread_cpu_ms();
+        plan.external(name, t, mesh.triangles, scorer, result);
+        result.costs.push_back({name, "other slicers", Method::tessellation, t, thread_cpu_ms() - t1});
     }
 }
 
-void run_point_based(const std::string& name, testing::SolidKind solid, const Model& model, double tau,
+void run_point_based(const std::string& name, const ModelHeights& m, const Model& model, double tau,
                      RunResult& result, bool verbose) {
     const SliceSettings settings{tau, 0.2};
     const double t0 = thread_cpu_ms();
     const PatchIndex index = PatchIndex::build(model, settings);
+    const double prepare_ms = thread_cpu_ms() - t0;
     result.preparations.push_back(
-        {name, Method::point_based, tau, index.tiny_patch_count(), index.bezier_patch_count(), thread_cpu_ms() - t0});
+        {name, Method::point_based, tau, index.tiny_patch_count(), index.bezier_patch_count(), prepare_ms});
+    result.costs.push_back({name, "prepare", Method::point_based, tau, prepare_ms});
     LayerSlicer slicer(index, settings);
-    for (const Height& h : heights_of(solid)) {
-        const double t1 = thread_cpu_ms();
-        Layer layer = slicer.slice(h.z);
-        const double ms = thread_cpu_ms() - t1;
-        const testing::ExactSection exact = testing::exact_section(solid, h.z);
-        result.rows.push_back(scored_row(name, Method::point_based, tau, h, layer, exact, ms));
-        if (verbose && !result.rows.back().topology_errors.empty())
-            std::fprintf(stderr, "  %s point-based tau=%g z=%g: %s\n", name.c_str(), tau, h.z,
-                         result.rows.back().topology_errors.front().c_str());
-        if (h.kind == HeightKind::touch && tau == kPicturePoint)
-            result.kept.push_back({name, h.z, Method::point_based, tau, std::move(layer)});
-    }
+    sweep_heights({name, Method::point_based, tau, verbose}, m.heights, m.exact,
+                  [&slicer](double z) { return slicer.slice(z); }, score, result);
     if (verbose) std::fprintf(stderr, "  %s point-based tau=%g: %zu tiny patches\n", name.c_str(), tau,
                               index.tiny_patch_count());
 }
@@ -108,6 +88,7 @@ void RunResult::append(RunResult other) {
     move_into(rows, other.rows);
     move_into(preparations, other.preparations);
     move_into(external, other.external);
+    move_into(costs, other.costs);
     move_into(kept, other.kept);
     move_into(exact_kept, other.exact_kept);
 }
@@ -153,9 +134,14 @@ RunResult run_model(const Plan& plan, const std::string& name, bool verbose) {
     if (!solid) return result;
     if (verbose) std::fprintf(stderr, "%s\n", name.c_str());
     const Model model = example_model(name);
-    for (double t : plan.chord_tolerances) run_tessellation(name, *solid, model, t, plan, result, verbose);
-    for (double tau : plan.point_tolerances) run_point_based(name, *solid, model, tau, result, verbose);
-    for (double s : testing::special_heights(*solid)) result.exact_kept.emplace_back(name, testing::exact_section(*solid, s));
+    const double t0 = thread_cpu_ms();
+    ModelHeights m{*solid, heights_of(*solid), {}};
+    for (const Height& h : m.heights) m.exact.push_back(testing::exact_section(*solid, h.z));
+    result.costs.push_back({name, "exact sections", Method::tessellation, 0, thread_cpu_ms() - t0});
+    for (double t : plan.chord_tolerances) run_tessellation(name, m, model, t, plan, result, verbose);
+    for (double tau : plan.point_tolerances) run_point_based(name, m, model, tau, result, verbose);
+    for (std::size_t k = 0; k < m.heights.size(); ++k)
+        if (m.heights[k].kind == HeightKind::touch) result.exact_kept.emplace_back(name, m.exact[k]);
     return result;
 }
 

@@ -58,6 +58,18 @@ struct ExternalRun {
     int layers = 0, scored_layers = 0;
 };
 
+// Where the runner's own CPU time went: one entry per model × stage ×
+// method × tolerance (stage: "exact sections", "prepare", "slice", "score",
+// "other slicers" — writing their STL, reading and scoring their G-code; the
+// other slicers' processes are in ExternalRun::cpu_s).
+struct Cost {
+    std::string model;
+    std::string stage;
+    Method method = Method::tessellation;
+    double tolerance = 0;
+    double cpu_ms = 0;  // CPU time of the thread that did it
+};
+
 // A layer kept for the side-by-side pictures.
 struct KeptLayer {
     std::string model;
@@ -71,6 +83,7 @@ struct RunResult {
     std::vector<Row> rows;
     std::vector<Preparation> preparations;
     std::vector<ExternalRun> external;
+    std::vector<Cost> costs;
     std::vector<KeptLayer> kept;  // touch heights, at the picture tolerances
     std::vector<std::pair<std::string, testing::ExactSection>> exact_kept;
     void append(RunResult other);

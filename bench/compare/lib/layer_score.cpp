@@ -1,11 +1,37 @@
 // Scoring a layer against the exact section (see layer_score.hpp).
 #include "bench/compare/lib/layer_score.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "bench/compare/lib/segment_distance.hpp"
 
 #include "tests/core/slice/support/section_metrics.hpp"
 
 namespace lamina::compare {
+namespace {
+
+// The symmetric Hausdorff distance between the output rings and the exact
+// curves, both sampled every `spacing` (the exact curves as the polyline of
+// their samples: within spacing²/8R of the curve, far below the spacing).
+double exact_hausdorff(const std::vector<const Ring*>& rings, const std::vector<const testing::ExactLoop*>& loops,
+                       double spacing) {
+    SegmentDistance to_output, to_exact;
+    std::vector<std::vector<Vec2>> samples;
+    for (const testing::ExactLoop* loop : loops) {
+        samples.push_back(loop->sample(spacing));
+        to_exact.add(samples.back(), true);
+    }
+    for (const Ring* r : rings) to_output.add(*r, true);
+    to_output.build();
+    to_exact.build();
+    double worst = farthest_sample(rings, to_exact, spacing);
+    for (const std::vector<Vec2>& loop : samples)
+        for (Vec2 p : loop) worst = std::max(worst, to_output.distance(p));
+    return worst;
+}
+
+}  // namespace
 
 LayerScore score_layer(const Layer& layer, const testing::ExactSection& exact, double tolerance) {
     LayerScore score;
@@ -27,7 +53,7 @@ LayerScore score_layer(const Layer& layer, const testing::ExactSection& exact, d
         score.exact_area += r.area();
     }
     if (rings.empty() != loops.empty()) score.hausdorff = -1;
-    else if (!rings.empty()) score.hausdorff = testing::hausdorff(rings, loops, tolerance / 10).value();
+    else if (!rings.empty()) score.hausdorff = exact_hausdorff(rings, loops, tolerance / 10);
     score.area_error = std::abs(area - score.exact_area);
     return score;
 }

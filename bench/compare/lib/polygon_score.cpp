@@ -1,6 +1,8 @@
 // Scoring against a polygon section (see polygon_score.hpp).
 #include "bench/compare/lib/polygon_score.hpp"
 
+#include "bench/compare/lib/segment_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,32 +24,8 @@ std::string fmt(double v) {
     return b;
 }
 
-double ring_length(const Ring& ring) {
-    double length = 0;
-    for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
-    return length;
-}
-
-// Points along the ring's edges at most `spacing` apart.
-std::vector<Vec2> densified(const Ring& ring, double spacing) {
-    std::vector<Vec2> out;
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-        const Vec2 a = ring[k], b = ring[(k + 1) % ring.size()];
-        const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(distance(a, b) / spacing)));
-        for (std::size_t s = 0; s < n; ++s) out.push_back(a + (b - a) * (static_cast<double>(s) / static_cast<double>(n)));
-    }
-    return out;
-}
-
-double one_way(const std::vector<const Ring*>& from, const testing::PolylineDistance& to, double spacing) {
-    double worst = 0;
-    for (const Ring* ring : from)
-        for (Vec2 p : densified(*ring, spacing)) worst = std::max(worst, to.distance(p));
-    return worst;
-}
-
 // How far the vertices of `ring` get from the exact outer ring (coarse: for pairing).
-double farthest_vertex(const Ring& ring, const testing::PolylineDistance& exact_outer) {
+double farthest_vertex(const Ring& ring, const SegmentDistance& exact_outer) {
     double worst = 0;
     const std::size_t step = std::max<std::size_t>(1, ring.size() / 64);
     for (std::size_t k = 0; k < ring.size(); k += step) worst = std::max(worst, exact_outer.distance(ring[k]));
@@ -71,11 +49,10 @@ bool thinner_than(const Ring& ring, double tolerance) {
 }
 
 void pair_regions(const Layer& layer, const PolygonSection& exact, double tolerance, std::vector<std::string>& out) {
-    const double cell = std::max(tolerance, 0.05);
-    std::vector<testing::PolylineDistance> outers;
-    for (const Region& r : exact.regions) {
-        outers.emplace_back(cell);
-        outers.back().add(r.outer, true);
+    std::vector<SegmentDistance> outers(exact.regions.size());
+    for (std::size_t j = 0; j < exact.regions.size(); ++j) {
+        outers[j].add(exact.regions[j].outer, true);
+        outers[j].build();
     }
     // A region belongs to the exact region whose outline its own follows;
     // farther than this from every exact outline, it is spurious.
@@ -130,20 +107,6 @@ std::vector<const Ring*> rings_of(const std::vector<Region>& regions) {
 }
 
 }  // namespace
-
-double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const Ring*>& b, double spacing) {
-    if (a.empty() && b.empty()) return 0;
-    if (a.empty() || b.empty()) return -1;
-    // At most about 200,000 samples a side: the spacing grows on long outlines.
-    double length = 0;
-    for (const Ring* r : a) length += ring_length(*r);
-    for (const Ring* r : b) length += ring_length(*r);
-    spacing = std::max(spacing, length / 200000);
-    testing::PolylineDistance to_a(std::max(spacing * 8, 1e-4)), to_b(std::max(spacing * 8, 1e-4));
-    for (const Ring* r : a) to_a.add(*r, true);
-    for (const Ring* r : b) to_b.add(*r, true);
-    return std::max(one_way(a, to_b, spacing), one_way(b, to_a, spacing));
-}
 
 LayerScore score_against_polygons(const Layer& layer, const PolygonSection& exact, double tolerance) {
     LayerScore score;

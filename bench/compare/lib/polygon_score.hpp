@@ -25,8 +25,4 @@ struct PolygonSection {
 
 LayerScore score_against_polygons(const Layer& layer, const PolygonSection& exact, double tolerance);
 
-// The symmetric Hausdorff distance between two sets of closed rings, each
-// sampled every `spacing` along its edges; −1 when exactly one set is empty.
-double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const Ring*>& b, double spacing);
-
 }  // namespace lamina::compare

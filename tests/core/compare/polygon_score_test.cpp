@@ -82,12 +82,5 @@ TEST(ScoreAgainstPolygons, AnEmptyLayerWhereMaterialIsMissesEveryRegion) {
     EXPECT_LT(s.hausdorff, 0);
 }
 
-TEST(RingHausdorff, IsTheFarthestEitherOutlineGetsFromTheOther) {
-    const Ring inner = square(0, 0, 10, 10), outer = square(-0.5, -0.5, 10.5, 10.5);
-    EXPECT_NEAR(ring_hausdorff({&inner}, {&outer}, 0.01), std::sqrt(0.5), 1e-9);  // the corners
-    const Ring shifted = square(0.01, 0, 10.01, 10);
-    EXPECT_NEAR(ring_hausdorff({&inner}, {&shifted}, 0.001), 0.01, 1e-9);
-}
-
 }  // namespace
 }  // namespace lamina::compare
