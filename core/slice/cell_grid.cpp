@@ -105,6 +105,8 @@ void CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_in
     Cell& cell = cells_[static_cast<std::size_t>(last_cell_)];
     if (height <= 0) cell.below = true;
     if (height >= 0) cell.above = true;
+    if (height > 0) cell.off_above = true;
+    if (height < 0) cell.off_below = true;
     if (in_plane) cell.in_plane = true;
     if (cell.best_sample < 0 || std::abs(height) < std::abs(cell.best_height)) {
         cell.best_sample = sample_index;

@@ -20,6 +20,8 @@ struct Cell {
     int ix = 0, iy = 0;
     bool below = false;      // lower voxel holds a sample
     bool above = false;      // upper voxel holds a sample
+    bool off_above = false;  // holds a sample strictly above the plane (not on it)
+    bool off_below = false;  // holds a sample strictly below the plane
     bool in_plane = false;   // holds a sample of a patch lying in the plane
     bool crossing = false;   // holds an exact crossing of a real contour
     bool gap_filled = false; // became strong by gap filling

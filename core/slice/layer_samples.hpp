@@ -47,7 +47,8 @@ struct CrossingLink {
     int a = 0, b = 0;
 };
 
-// A tiny patch lying in the plane: its outline in the plane.
+// A tiny patch lying in the plane: its outline in the plane (the kept points
+// of its border; fewer than three when the border lies outside the trim).
 struct InPlaneFootprint {
     int body = 0;
     int face = 0;

@@ -129,7 +129,8 @@ std::vector<Ring> LayerSlicer::Engine::planar_outlines(const Model& model, doubl
         planar.insert(planar.end(), outline->begin(), outline->end());
     }
     for (const InPlaneFootprint& footprint : samples.footprints)
-        if (!whole.count({footprint.body, footprint.face})) planar.push_back(footprint.outline);
+        if (!whole.count({footprint.body, footprint.face}) && footprint.outline.size() >= 3)
+            planar.push_back(footprint.outline);
     return planar;
 }
 

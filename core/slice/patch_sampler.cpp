@@ -6,8 +6,9 @@
 #include <limits>
 
 #include "core/nurbs/bezier_eval.hpp"
+#include "core/nurbs/knot_vector.hpp"
 #include "core/nurbs/patch_bounds.hpp"
-#include "core/nurbs/subdivision.hpp"
+#include "core/slice/patch_halving.hpp"
 #include "core/slice/trim_region.hpp"
 
 namespace lamina {
@@ -30,16 +31,21 @@ void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt)
         w_max = std::max(w_max, p.w);
     }
     double ratio = (w_max / w_min) * (w_max / w_min);
+    // The net projected once.
+    Vec3 net[(kMaxDegree + 1) * (kMaxDegree + 1)];
+    const int rows = patch.rows(), cols = patch.cols();
+    for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j) net[i * cols + j] = patch.cp(i, j).project();
     double speed_s = 0, speed_t = 0;  // squared, then the bound
-    for (int i = 0; i < patch.rows(); ++i)
-        for (int j = 0; j < patch.cols(); ++j) {
-            Vec3 p = patch.cp(i, j).project();
-            if (i + 1 < patch.rows()) {
-                Vec3 d = patch.cp(i + 1, j).project() - p;
+    for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j) {
+            const Vec3& p = net[i * cols + j];
+            if (i + 1 < rows) {
+                Vec3 d = net[(i + 1) * cols + j] - p;
                 speed_s = std::max(speed_s, dot(d, d));
             }
-            if (j + 1 < patch.cols()) {
-                Vec3 d = patch.cp(i, j + 1).project() - p;
+            if (j + 1 < cols) {
+                Vec3 d = net[i * cols + j + 1] - p;
                 speed_t = std::max(speed_t, dot(d, d));
             }
         }
@@ -64,14 +70,17 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
     tiny_ = &tiny;
     z_ = z_plane;
     tau_ = tolerance;
-    stack_.clear();
-    stack_.push_back(tiny.patch);
-    std::vector<int> depth{0};
-    while (!stack_.empty()) {
-        BezierPatch piece = std::move(stack_.back());
-        stack_.pop_back();
-        int level = depth.back();
-        depth.pop_back();
+    // A stack of pieces in reused patches (pool_[0 … top) are pending): halving
+    // writes into kept buffers, so the subdivision allocates nothing.
+    std::size_t top = 0;
+    if (pool_.empty()) pool_.resize(2);
+    pool_[top++] = tiny.patch;
+    depth_.assign(1, 0);
+    while (top > 0) {
+        std::swap(piece_, pool_[--top]);
+        const BezierPatch& piece = piece_;
+        int level = depth_.back();
+        depth_.pop_back();
         Box3 box = control_bounds(piece);
         double low = box.min.z - z_, high = box.max.z - z_;
         if (low > tau_ || high < -tau_) continue;
@@ -79,20 +88,20 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
             add_footprint(piece, out);
             continue;
         }
-        int ns = 0, nt = 0;
-        grid_resolution(piece, spacing_factor * tau_, ns, nt);
         bool one_sided = low > on_plane_epsilon_mm || high < -on_plane_epsilon_mm;
         if (one_sided) {
             // No crossing can lie in it: its samples only name WEAK cells.
             sample_border(piece, out);
             continue;
         }
+        int ns = 0, nt = 0;
+        grid_resolution(piece, spacing_factor * tau_, ns, nt);
         if (std::max(ns, nt) > max_piece_grid && level < max_split_depth) {
-            auto halves = ns >= nt ? split_u(piece) : split_v(piece);
-            stack_.push_back(std::move(halves.first));
-            depth.push_back(level + 1);
-            stack_.push_back(std::move(halves.second));
-            depth.push_back(level + 1);
+            if (pool_.size() < top + 2) pool_.resize(top + 2);
+            halve_into(piece, ns >= nt, pool_[top], pool_[top + 1]);
+            top += 2;
+            depth_.push_back(level + 1);
+            depth_.push_back(level + 1);
             continue;
         }
         sample_piece(piece, std::max(ns, 2), std::max(nt, 2), out);
@@ -101,11 +110,11 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
 
 namespace {
 
+// unit_normal decides degeneracy relative to the tangents' lengths: at a
+// cone's apex Ss × St is rounding noise (~1e-13 for tangents of ~1e-15 and
+// ~30), longer than any absolute threshold, and points anywhere.
 Vec3 outward_normal(const TinyPatch& tiny, double s, double t, bool reversed) {
-    Vec3 point, normal;
-    patch_point_and_normal(tiny.patch, s, t, point, normal);
-    double length = norm(normal);
-    normal = length > 1e-14 ? normal / length : unit_normal(tiny.patch, s, t);
+    const Vec3 normal = unit_normal(tiny.patch, s, t);
     return reversed ? -normal : normal;
 }
 
@@ -126,6 +135,36 @@ void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, double&
     double u = piece.domain.u_at(s), v = piece.domain.v_at(t);
     ts = std::clamp(whole.u1 > whole.u0 ? (u - whole.u0) / (whole.u1 - whole.u0) : s, 0.0, 1.0);
     tt = std::clamp(whole.v1 > whole.v0 ? (v - whole.v0) / (whole.v1 - whole.v0) : t, 0.0, 1.0);
+}
+
+void PatchSampler::start_cell_cache() {
+    if (++cache_generation_ == 0) {  // wrapped: forget every entry
+        for (CachedCell& cell : cell_cache_) cell = CachedCell{};
+        cache_generation_ = 1;
+    }
+}
+
+bool PatchSampler::changes_cell(Vec3 p, double height) {
+    // The layer's cell grid (cell_grid.hpp, origin 0, cell size τ) marks a
+    // cell by the signs of its samples' heights and keeps the first sample
+    // nearest the plane: a later sample of the same cell with a sign already
+    // seen there and no nearer the plane changes nothing, and is not stored.
+    const int ix = static_cast<int>(std::floor(p.x / tau_));
+    const int iy = static_cast<int>(std::floor(p.y / tau_));
+    const unsigned sign = height < 0 ? 1u : height > 0 ? 4u : 2u;
+    const double nearness = std::abs(height);
+    const auto slot = static_cast<std::size_t>(
+        (static_cast<unsigned>(ix) * 73856093u ^ static_cast<unsigned>(iy) * 19349663u) &
+        (cell_cache_size - 1));
+    CachedCell& cell = cell_cache_[slot];
+    if (cell.generation == cache_generation_ && cell.ix == ix && cell.iy == iy) {
+        if ((cell.signs & sign) != 0 && nearness >= cell.nearest) return false;
+        cell.signs |= sign;
+        cell.nearest = std::min(cell.nearest, nearness);
+        return true;
+    }
+    cell = CachedCell{ix, iy, cache_generation_, sign, nearness};
+    return true;
 }
 
 void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
@@ -155,13 +194,14 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
     auto h = [&](int i, int j) -> double& { return heights_[static_cast<std::size_t>(i * nt + j)]; };
     auto s_of = [&](int i) { return static_cast<double>(i) / (ns - 1); };
     auto t_of = [&](int j) { return static_cast<double>(j) / (nt - 1); };
+    start_cell_cache();
     for (int i = 0; i < ns; ++i)
         for (int j = 0; j < nt; ++j) {
-            const Vec3& p = grid_.at(i, j);
-            double height = snap(p.z - z_);
+            double height = snap(grid_.z_at(i, j) - z_);
             h(i, j) = height;
-            if (std::abs(height) <= tau_ && kept(piece, s_of(i), t_of(j)))
-                add_sample(piece, s_of(i), t_of(j), p, height, false, out);
+            if (std::abs(height) > tau_ || !kept(piece, s_of(i), t_of(j))) continue;
+            Vec3 p = grid_.at(i, j);
+            if (changes_cell(p, height)) add_sample(piece, s_of(i), t_of(j), p, height, false, out);
         }
     // Crossings on grid edges: +1 side is height >= 0.
     edge_s_.assign(static_cast<std::size_t>(ns * nt), -1);
@@ -204,12 +244,13 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
 
 void PatchSampler::sample_border(const BezierPatch& piece, LayerSamples& out) {
     // Corners and edge midpoints: enough to name the WEAK cells around.
+    start_cell_cache();
     for (double s : {0.0, 0.5, 1.0})
         for (double t : {0.0, 0.5, 1.0}) {
             if (s == 0.5 && t == 0.5) continue;
             Vec3 p = patch_point(piece, s, t);
             double height = snap(p.z - z_);
-            if (std::abs(height) <= tau_ && kept(piece, s, t))
+            if (std::abs(height) <= tau_ && kept(piece, s, t) && changes_cell(p, height))
                 add_sample(piece, s, t, p, height, false, out);
         }
 }
@@ -233,7 +274,21 @@ void PatchSampler::add_footprint(const BezierPatch& piece, LayerSamples& out) {
     for (int j = 0; j < nt - 1; ++j) visit(1, static_cast<double>(j) / (nt - 1));
     for (int i = ns - 1; i > 0; --i) visit(static_cast<double>(i) / (ns - 1), 1);
     for (int j = nt - 1; j > 0; --j) visit(0, static_cast<double>(j) / (nt - 1));
-    if (footprint.outline.size() >= 3) out.footprints.push_back(std::move(footprint));
+    // The face's trim boundary inside the piece: in-plane samples along the
+    // face's edge, which the piece's border may miss (a disc trimmed out of
+    // a square plane).
+    if (!face_->trim.empty()) {
+        const ParamRect& r = piece.domain;
+        for (Vec2 uv : trim_points_within(face_->trim, r, (r.u1 - r.u0) / (ns - 1), (r.v1 - r.v0) / (nt - 1))) {
+            const double s = r.u1 > r.u0 ? (uv.x - r.u0) / (r.u1 - r.u0) : 0.0;
+            const double t = r.v1 > r.v0 ? (uv.y - r.v0) / (r.v1 - r.v0) : 0.0;
+            add_sample(piece, s, t, patch_point(piece, s, t), 0.0, true, out);
+        }
+    }
+    // Kept even when the piece's border lies outside the trim: it still
+    // names the face as lying in the plane, and the face's outline comes
+    // from its trim loops.
+    out.footprints.push_back(std::move(footprint));
 }
 
 }  // namespace lamina

@@ -22,6 +22,8 @@ std::vector<CellComponent> separate_components(CellGrid& grid) {
             Cell& cell = cells[static_cast<std::size_t>(index)];
             component.has_crossing |= cell.crossing;
             component.in_plane |= cell.in_plane;
+            component.off_above |= cell.off_above;
+            component.off_below |= cell.off_below;
             int ix = cell.ix, iy = cell.iy;
             for (int dx = -1; dx <= 1; ++dx)
                 for (int dy = -1; dy <= 1; ++dy) {
@@ -42,6 +44,13 @@ std::vector<CellComponent> separate_components(CellGrid& grid) {
                 }
         }
         component.kind = classify_contact(component.weak_above_nearby, component.weak_below_nearby);
+        // Strong everywhere with no weak cell around, yet nothing strictly on
+        // one side: a feature smaller than a cell, strong only through samples
+        // on the plane (a cone's apex whose samples, all at the apex within
+        // 1e-15, fall into the four cells of a grid corner). The surface stays
+        // on one side: a touch, not a perpendicular wall.
+        if (component.kind == ContactKind::perpendicular && component.off_above != component.off_below)
+            component.kind = component.off_above ? ContactKind::touch_above : ContactKind::touch_below;
     }
     return components;
 }

@@ -17,6 +17,8 @@ struct CellComponent {
     bool weak_below_nearby = false;
     bool has_crossing = false;  // a cell holds an exact crossing of a real contour
     bool in_plane = false;      // a cell holds a sample of a patch lying in the plane
+    bool off_above = false;     // a cell holds a sample strictly above the plane
+    bool off_below = false;     // a cell holds a sample strictly below the plane
     ContactKind kind = ContactKind::perpendicular;
 };
 

@@ -58,4 +58,50 @@ bool inside_trim(const std::vector<TrimLoop>& trim, Vec2 p) {
     return true;
 }
 
+namespace {
+
+bool within(const ParamRect& r, Vec2 p) {
+    return p.x >= r.u0 && p.x <= r.u1 && p.y >= r.v0 && p.y <= r.v1;
+}
+
+// The part [t0, t1] of a → b inside the rectangle (Liang–Barsky); false if none.
+bool clip_to(const ParamRect& r, Vec2 a, Vec2 b, double& t0, double& t1) {
+    t0 = 0, t1 = 1;
+    const double d[2] = {b.x - a.x, b.y - a.y};
+    const double lo[2] = {r.u0 - a.x, r.v0 - a.y}, hi[2] = {r.u1 - a.x, r.v1 - a.y};
+    for (int k = 0; k < 2; ++k) {
+        if (d[k] == 0) {
+            if (lo[k] > 0 || hi[k] < 0) return false;
+            continue;
+        }
+        double enter = lo[k] / d[k], leave = hi[k] / d[k];
+        if (enter > leave) std::swap(enter, leave);
+        t0 = std::max(t0, enter), t1 = std::min(t1, leave);
+    }
+    return t0 <= t1;
+}
+
+}  // namespace
+
+std::vector<Vec2> trim_points_within(const std::vector<TrimLoop>& trim, const ParamRect& rect,
+                                     double du, double dv) {
+    std::vector<Vec2> points;
+    for (const TrimLoop& loop : trim)
+        for (std::size_t i = 0, n = loop.size(); i < n; ++i) {
+            const Vec2 a = loop[i], b = loop[(i + 1) % n];
+            double t0 = 0, t1 = 0;
+            if (!clip_to(rect, a, b, t0, t1)) continue;
+            const double span = t1 - t0;
+            const double steps = std::max(std::abs(b.x - a.x) * span / du, std::abs(b.y - a.y) * span / dv);
+            const int n_steps = static_cast<int>(std::clamp(std::ceil(steps), 1.0, 1e6));
+            for (int k = 0; k <= n_steps; ++k) {
+                const double t = t0 + span * k / n_steps;
+                Vec2 p{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+                p.x = std::clamp(p.x, rect.u0, rect.u1), p.y = std::clamp(p.y, rect.v0, rect.v1);
+                if (within(rect, p)) points.push_back(p);
+            }
+        }
+    return points;
+}
+
 }  // namespace lamina

@@ -7,6 +7,7 @@
 
 #include "core/geometry/vec.hpp"
 #include "core/model/model.hpp"
+#include "core/nurbs/bezier_patch.hpp"
 
 namespace lamina {
 
@@ -19,5 +20,13 @@ bool point_on_loop(const TrimLoop& loop, Vec2 p);
 // True when the trim is empty, or p is inside or on the outer loop and not strictly
 // inside any hole (a point on a hole's edge is on the material's boundary: kept).
 bool inside_trim(const std::vector<TrimLoop>& trim, Vec2 p);
+
+// Points along the trim loops' edges where they run inside `rect` (its border
+// included), no farther apart than `du` in u and `dv` in v. A piece of a
+// trimmed face lying in the plane samples its part of the face's boundary
+// here: its own border may lie wholly outside the trim (a disc trimmed out
+// of a square plane) and then names no cell of the face's edge.
+std::vector<Vec2> trim_points_within(const std::vector<TrimLoop>& trim, const ParamRect& rect,
+                                     double du, double dv);
 
 }  // namespace lamina

@@ -78,6 +78,28 @@ std::vector<double> flat_knots(const TColStd_Array1OfReal& knots,
     return flat;
 }
 
+// A border row or column of the control net whose points all lie within a
+// hair of each other is a pole or an apex collapsed to one point; the
+// conversion leaves them scattered by rounding (1e-11 mm at the cone's apex),
+// enough to give Ss there a length of 1e-9 of St and a normal pointing
+// anywhere, which turned the apex's touch upside down. Such points are made
+// one (their mean), so the derivative along the pole is exactly zero.
+void collapse_poles(NurbsSurface& s) {
+    double size = 0;
+    for (const WeightedPoint& p : s.control_points) size = std::max({size, std::abs(p.point.x), std::abs(p.point.y), std::abs(p.point.z)});
+    const double hair = 1e-9 * std::max(1.0, size);
+    auto collapse = [&](int count, auto&& at) {
+        Vec3 mean{};
+        for (int k = 0; k < count; ++k) mean = mean + at(k).point;
+        mean = mean / static_cast<double>(count);
+        for (int k = 0; k < count; ++k)
+            if (distance(at(k).point, mean) > hair) return;
+        for (int k = 0; k < count; ++k) at(k).point = mean;
+    };
+    for (int i : {0, s.rows - 1}) collapse(s.cols, [&](int j) -> WeightedPoint& { return s.cp(i, j); });
+    for (int j : {0, s.cols - 1}) collapse(s.rows, [&](int i) -> WeightedPoint& { return s.cp(i, j); });
+}
+
 NurbsSurface to_lamina_surface(const Handle(Geom_BSplineSurface)& s) {
     NurbsSurface out;
     out.degree_u = s->UDegree();
@@ -99,6 +121,7 @@ NurbsSurface to_lamina_surface(const Handle(Geom_BSplineSurface)& s) {
             out.cp(i, j) = WeightedPoint{{p.X(), p.Y(), p.Z()}, s->Weight(i + 1, j + 1)};
         }
     }
+    collapse_poles(out);
     return out;
 }
 
@@ -151,11 +174,10 @@ public:
           u0_(u0), u1_(u1), v0_(v0), v1_(v1) {
         identity_ = same_parametrisation(original, converted, u0, u1, v0, v1);
         if (identity_) return;
-        double bu0, bu1, bv0, bv1;
-        converted->Bounds(bu0, bu1, bv0, bv1);
+        converted->Bounds(bu0_, bu1_, bv0_, bv1_);
         const double um = (u0 + u1) / 2, vm = (v0 + v1) / 2;
-        f_ = tabulate(u0, u1, bu0, bu1, [&](double u) { return original->Value(u, vm); }, true);
-        g_ = tabulate(v0, v1, bv0, bv1, [&](double v) { return original->Value(um, v); }, false);
+        f_ = tabulate(u0, u1, bu0_, bu1_, [&](double u) { return original->Value(u, vm); }, true);
+        g_ = tabulate(v0, v1, bv0_, bv1_, [&](double v) { return original->Value(um, v); }, false);
     }
 
     gp_Pnt2d map(gp_Pnt2d uv) const {
@@ -164,9 +186,21 @@ public:
         const gp_Pnt p = original_->Value(uv.X(), uv.Y());
         const gp_Pnt2d polished = projector_->NextValueOfUV(guess, p, 1e-9, -1.0);
         // Keep the guess where the polish wandered (a pole or a seam).
-        return polished.Distance(guess) < 1e-3 * (1 + std::abs(guess.X()) + std::abs(guess.Y()))
-                   ? polished
-                   : guess;
+        gp_Pnt2d mapped =
+            polished.Distance(guess) < 1e-3 * (1 + std::abs(guess.X()) + std::abs(guess.Y())) ? polished
+                                                                                               : guess;
+        // A point on the box's border stays exactly on the converted
+        // domain's border: each map is monotone, ends on ends. Near a pole
+        // the projection is ill-conditioned (the cone's apex edge came out
+        // up to 8e-6 inside v_max, so samples at the apex fell outside the
+        // trim and the apex touch was lost).
+        const auto pin = [](double x, double a, double b, double ba, double bb, double y) {
+            const double hair = 1e-9 * std::max(1.0, b - a);
+            if (std::abs(x - a) <= hair) return ba;
+            if (std::abs(x - b) <= hair) return bb;
+            return y;
+        };
+        return {pin(uv.X(), u0_, u1_, bu0_, bu1_, mapped.X()), pin(uv.Y(), v0_, v1_, bv0_, bv1_, mapped.Y())};
     }
 
 private:
@@ -197,6 +231,7 @@ private:
     Handle(Geom_Surface) original_;
     Handle(ShapeAnalysis_Surface) projector_;
     double u0_, u1_, v0_, v1_;
+    double bu0_ = 0, bu1_ = 1, bv0_ = 0, bv1_ = 1;  // the converted surface's domain
     bool identity_ = true;
     std::vector<double> f_, g_;
 };
