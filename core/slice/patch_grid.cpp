@@ -112,16 +112,29 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt) {
         for (int a = 0; a < rows; ++a)
             for (int b = 0; b < cols; ++b) row[b] = row[b] + patch.cp(a, b) * bs[a];
     }
-    points_.resize(static_cast<std::size_t>(ns * nt));
+    // Heights only (z and w of each point): most grid points are too far
+    // from the plane to become samples, and their x, y are never needed.
+    heights_.resize(static_cast<std::size_t>(ns * nt));
     for (int i = 0; i < ns; ++i) {
         const Vec4* row = &partial_[static_cast<std::size_t>(i * cols)];
         for (int j = 0; j < nt; ++j) {
             const double* bt = &basis_t_[static_cast<std::size_t>(j * cols)];
-            Vec4 h{0, 0, 0, 0};
-            for (int b = 0; b < cols; ++b) h = h + row[b] * bt[b];
-            points_[static_cast<std::size_t>(i * nt + j)] = h.project();
+            double z = 0, w = 0;
+            for (int b = 0; b < cols; ++b) {
+                z = z + row[b].z * bt[b];
+                w = w + row[b].w * bt[b];
+            }
+            heights_[static_cast<std::size_t>(i * nt + j)] = z / w;
         }
     }
+}
+
+Vec3 PatchGrid::at(int i, int j) const {
+    const Vec4* row = &partial_[static_cast<std::size_t>(i * cols_)];
+    const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
+    Vec4 h{0, 0, 0, 0};
+    for (int b = 0; b < cols_; ++b) h = h + row[b] * bt[b];
+    return h.project();
 }
 
 Vec3 patch_point(const BezierPatch& patch, double s, double t) {

@@ -1,7 +1,8 @@
 // Fast evaluation of one rational Bezier patch on a regular (s, t) grid, the
 // inner loop of sampling (ALGORITHM.md step 4): Bernstein values are tabled
 // once per grid and the homogeneous net is contracted first along s, then
-// along t. The contractions are the grid's iso-curves (row i: the curve
+// along t (z and w only; x and y of the points
+// that become samples on demand). The contractions are the grid's iso-curves (row i: the curve
 // t ↦ S(s_i, t); column j: s ↦ S(s, t_j)), kept so that a crossing on a grid
 // edge is root-found on one curve instead of the whole net. Also evaluates single points with first derivatives. Scratch buffers
 // live in the object; one per thread.
@@ -19,7 +20,9 @@ public:
     // Evaluates `patch` at s_i = i/(ns-1), t_j = j/(nt-1); ns, nt >= 2.
     // Results are row-major [i * nt + j].
     void evaluate(const BezierPatch& patch, int ns, int nt);
-    const Vec3& at(int i, int j) const { return points_[static_cast<std::size_t>(i * nt_ + j)]; }
+    // The point (i, j), computed on demand; its z alone is tabled.
+    Vec3 at(int i, int j) const;
+    double z_at(int i, int j) const { return heights_[static_cast<std::size_t>(i * nt_ + j)]; }
     int ns() const { return ns_; }
     int nt() const { return nt_; }
 
@@ -38,7 +41,7 @@ private:
     int ns_ = 0, nt_ = 0, rows_ = 0, cols_ = 0;
     std::vector<double> basis_s_, basis_t_;
     std::vector<Vec4> partial_;  // [i * cols + b]: contracted along s (row curves)
-    std::vector<Vec3> points_;
+    std::vector<double> heights_;  // z of every point, [i * nt + j]
     std::vector<Vec4> column_;     // lazily built column curves, [j * rows + a]
     std::vector<char> has_column_;
 };

@@ -11,7 +11,9 @@
 // side of the plane hold no crossing and are sampled at their corners and
 // edge midpoints only (their samples only name WEAK cells; a face nearly
 // parallel to the plane would otherwise cost its whole area / τ²).
-// One sampler per thread; scratch buffers are reused.
+// A sample that would change nothing in the layer's cell grid (its cell
+// already holding a sample of the same piece with a height of the same sign
+// at least as near the plane) is not stored. One sampler per thread; scratch buffers are reused.
 #pragma once
 
 #include <vector>
@@ -44,6 +46,22 @@ private:
     int add_crossing(const BezierPatch& piece, int i, int j, bool along_t, double h0, double h1,
                      LayerSamples& out);
     bool kept(const BezierPatch& piece, double s, double t) const;
+    // False if a sample at p with this height would change nothing in the
+    // layer's cell grid after the piece's samples stored so far (see .cpp).
+    bool changes_cell(Vec3 p, double height);
+    void start_cell_cache();  // a new piece: forget the cells seen
+
+    // The cells the current piece's stored samples fell in (direct-mapped;
+    // an entry is valid while its generation is the piece's).
+    struct CachedCell {
+        int ix = 0, iy = 0;
+        unsigned generation = 0;
+        unsigned signs = 0;  // of the heights seen: 1 below, 2 on, 4 above the plane
+        double nearest = 0;
+    };
+    static constexpr int cell_cache_size = 64;
+    CachedCell cell_cache_[cell_cache_size];
+    unsigned cache_generation_ = 0;
 
     const Face* face_ = nullptr;
     const TinyPatch* tiny_ = nullptr;
@@ -52,7 +70,9 @@ private:
     PatchGrid grid_;
     std::vector<double> heights_;
     std::vector<int> edge_s_, edge_t_;
-    std::vector<BezierPatch> stack_;
+    std::vector<BezierPatch> pool_;  // the pending pieces' reused buffers
+    std::vector<int> depth_;         // their split depths
+    BezierPatch piece_;              // the piece being looked at
 };
 
 // The outward unit normal at a sample (never NaN; degenerate points take the
