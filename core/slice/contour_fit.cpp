@@ -1,4 +1,4 @@
-// Decimation, interpolation (Gauss–Seidel on the (1, 4, 1)/6 system) and
+// Decimation, interpolation (direct solves of the (1, 4, 1)/6 system) and
 // discretisation of contour B-splines.
 #include "core/slice/contour_fit.hpp"
 
@@ -10,12 +10,16 @@ namespace {
 
 constexpr int min_closed_points = 12;
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+double point_segment_distance_squared(Vec2 p, Vec2 a, Vec2 b) {
     Vec2 ab = b - a;
     double length2 = dot(ab, ab);
     double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
     Vec2 d = p - (a + ab * t);
-    return std::sqrt(dot(d, d));
+    return dot(d, d);
+}
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+    return std::sqrt(point_segment_distance_squared(p, a, b));
 }
 
 // Indices of a subset: each span at most max_span long with its skipped
@@ -27,13 +31,17 @@ std::vector<std::size_t> decimate(const std::vector<Vec2>& points, bool closed,
     auto at = [&](std::size_t i) { return points[i % n]; };
     std::vector<std::size_t> chosen{0};
     std::size_t anchor = 0;
+    const double max_span2 = max_span * max_span;
+    const double chord_tolerance2 = chord_tolerance * chord_tolerance;
     while (anchor < end) {
         std::size_t next = anchor + 1;
         for (std::size_t candidate = anchor + 2; candidate <= end; ++candidate) {
-            if (distance(at(anchor), at(candidate)) > max_span) break;
+            const Vec2 span = at(candidate) - at(anchor);
+            if (dot(span, span) > max_span2) break;
             bool fits = true;
             for (std::size_t k = anchor + 1; k < candidate && fits; ++k)
-                fits = point_segment_distance(at(k), at(anchor), at(candidate)) <= chord_tolerance;
+                fits = point_segment_distance_squared(at(k), at(anchor), at(candidate)) <=
+                       chord_tolerance2;
             if (!fits) break;
             next = candidate;
         }
@@ -49,39 +57,70 @@ std::vector<std::size_t> decimate(const std::vector<Vec2>& points, bool closed,
     return chosen;
 }
 
-// Control points P so that (P[i-1] + 4 P[i] + P[i+1]) / 6 = Q[i].
+// Control points P so that (P[i-1] + 4 P[i] + P[i+1]) / 6 = Q[i], cyclic
+// (indices mod n): the periodic cyclic-tridiagonal system, solved directly in
+// O(n) by the Thomas algorithm on the matrix with its corners folded into the
+// first and last diagonal entries, corrected by Sherman–Morrison. The matrix
+// is strictly diagonally dominant (4 > 1 + 1): no pivoting is needed.
 std::vector<Vec2> solve_closed(const std::vector<Vec2>& q) {
-    std::size_t n = q.size();
-    std::vector<Vec2> p = q;
-    for (int iteration = 0; iteration < 60; ++iteration) {
-        double change = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            Vec2 next = (q[i] * 6 - p[i == 0 ? n - 1 : i - 1] - p[i + 1 == n ? 0 : i + 1]) / 4;
-            Vec2 d = next - p[i];
-            change = std::max(change, dot(d, d));
-            p[i] = next;
-        }
-        if (change < 1e-26) break;
+    const std::size_t n = q.size();
+    if (n < 3) {
+        // n = 1: 6 P = 6 Q; n = 2: 4 P0 + 2 P1 = 6 Q0 and 2 P0 + 4 P1 = 6 Q1.
+        if (n < 2) return q;
+        return {(q[0] * 2 - q[1]), (q[1] * 2 - q[0])};
     }
-    return p;
+    // A = A' + u vᵀ with u = (γ, 0 … 0, 1), v = (1, 0 … 0, 1/γ), γ = −4.
+    const double gamma = -4;
+    std::vector<double> diagonal(n, 4.0);  // becomes the pivots
+    diagonal[0] = 4 - gamma;
+    diagonal[n - 1] = 4 - 1 / gamma;
+    // Forward elimination of A' (sub- and super-diagonal 1), for both right-hand sides.
+    std::vector<Vec2> x(n);
+    std::vector<double> z(n);
+    double pivot = diagonal[0];
+    x[0] = q[0] * 6 / pivot;
+    z[0] = gamma / pivot;
+    for (std::size_t i = 1; i < n; ++i) {
+        pivot = diagonal[i] - 1 / pivot;
+        const double u = i + 1 == n ? 1.0 : 0.0;
+        x[i] = (q[i] * 6 - x[i - 1]) / pivot;
+        z[i] = (u - z[i - 1]) / pivot;
+        diagonal[i] = pivot;
+    }
+    for (std::size_t i = n - 1; i-- > 0;) {
+        x[i] = x[i] - x[i + 1] / diagonal[i];
+        z[i] = z[i] - z[i + 1] / diagonal[i];
+    }
+    const Vec2 vx = x[0] + x[n - 1] / gamma;
+    const double vz = z[0] + z[n - 1] / gamma;
+    const Vec2 correction = vx / (1 + vz);
+    for (std::size_t i = 0; i < n; ++i) x[i] = x[i] - correction * z[i];
+    return x;
 }
 
-// Open: natural ends (P[-1] = 2P[0] − P[1]), so P[0] = Q[0], P[n-1] = Q[n-1].
+// Open: natural ends (P[-1] = 2P[0] − P[1]), so P[0] = Q[0], P[n-1] = Q[n-1];
+// the interior rows are a tridiagonal system, solved directly (Thomas).
 // Returns P[-1] … P[n].
 std::vector<Vec2> solve_open(const std::vector<Vec2>& q) {
-    std::size_t n = q.size();
+    const std::size_t n = q.size();
     std::vector<Vec2> p = q;
-    for (int iteration = 0; iteration < 60 && n > 2; ++iteration) {
-        double change = 0;
-        for (std::size_t i = 1; i + 1 < n; ++i) {
-            Vec2 next = (q[i] * 6 - p[i - 1] - p[i + 1]) / 4;
-            Vec2 d = next - p[i];
-            change = std::max(change, dot(d, d));
-            p[i] = next;
+    if (n > 2) {
+        // Rows i = 1 … n−2: P[i-1] + 4 P[i] + P[i+1] = 6 Q[i], the ends known.
+        std::vector<double> pivot(n, 4.0);
+        std::vector<Vec2> rhs(n);
+        for (std::size_t i = 1; i + 1 < n; ++i) rhs[i] = q[i] * 6;
+        rhs[1] = rhs[1] - q[0];
+        rhs[n - 2] = rhs[n - 2] - q[n - 1];
+        for (std::size_t i = 2; i + 1 < n; ++i) {
+            const double m = 1 / pivot[i - 1];
+            pivot[i] = 4 - m;
+            rhs[i] = rhs[i] - rhs[i - 1] * m;
         }
-        if (change < 1e-26) break;
+        p[n - 2] = rhs[n - 2] / pivot[n - 2];
+        for (std::size_t i = n - 2; i-- > 1;) p[i] = (rhs[i] - p[i + 1]) / pivot[i];
     }
     std::vector<Vec2> result;
+    result.reserve(n + 2);
     result.push_back(p[0] * 2 - (n > 1 ? p[1] : p[0]));
     result.insert(result.end(), p.begin(), p.end());
     result.push_back(p[n - 1] * 2 - (n > 1 ? p[n - 2] : p[n - 1]));
@@ -169,10 +208,10 @@ FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double t
             Vec2 fine[9];
             for (int k = 0; k <= 8; ++k) fine[k] = evaluate_curve(curve, static_cast<double>(c) + k / 8.0);
             for (std::size_t k = from + 1; k < to; ++k) {
-                double d = 1e300;
+                double d2 = 1e300;
                 for (int f = 0; f < 8; ++f)
-                    d = std::min(d, point_segment_distance(points[k % n], fine[f], fine[f + 1]));
-                worst = std::max(worst, d);
+                    d2 = std::min(d2, point_segment_distance_squared(points[k % n], fine[f], fine[f + 1]));
+                worst = std::max(worst, std::sqrt(d2));
             }
         }
         result.curve = std::move(curve);

@@ -88,5 +88,23 @@ TEST(ContourFit, TinyLoopKeepsEnoughPointsToStayALoop) {
     EXPECT_LT(max_radial_error(fit.polyline, 6.7e-4), 1e-9);
 }
 
+TEST(ContourFit, ClosedCurvePassesThroughEveryPointOfASmallInput) {
+    // Fewer points than a loop keeps: each is interpolated at its integer parameter.
+    std::vector<Vec2> points = {{0, 0}, {1, 0.2}, {2.5, 0}, {3, 1}, {2.2, 2.4}, {1, 2}, {0.3, 1.1}};
+    FittedContour fit = fit_contour(points, true, 0.5);
+    ASSERT_EQ(curve_segments(fit.curve), static_cast<int>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+        EXPECT_LT(distance(evaluate_curve(fit.curve, static_cast<double>(i)), points[i]), 1e-12) << i;
+}
+
+TEST(ContourFit, OpenCurvePassesThroughEveryPointOfASmallInput) {
+    std::vector<Vec2> points = {{0, 0}, {1, 0.5}, {2, -0.3}, {3, 0.8}, {4, 0}};
+    FittedContour fit = fit_contour(points, false, 0.01);
+    // Points 1 mm apart at τ = 0.01: every one is kept and interpolated.
+    ASSERT_EQ(curve_segments(fit.curve), static_cast<int>(points.size()) - 1);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        EXPECT_LT(distance(evaluate_curve(fit.curve, static_cast<double>(i)), points[i]), 1e-12) << i;
+}
+
 }  // namespace
 }  // namespace lamina
