@@ -78,18 +78,36 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         }
         node_of_[c] = found;
     }
-    // 2. Edges between nodes.
+    // 2. Edges between nodes, and each node's edges as one flat array
+    // (compressed rows: node n's edges are edge_ids_[first_edge_[n] … first_edge_[n+1])).
     std::size_t node_count = node_position_.size();
-    adjacency_.assign(node_count, {});
     edges_.clear();
     for (const CrossingLink& link : samples.links) {
         int a = node_of_[static_cast<std::size_t>(link.a)], b = node_of_[static_cast<std::size_t>(link.b)];
         if (a < 0 || b < 0 || a == b) continue;
-        adjacency_[static_cast<std::size_t>(a)].push_back(static_cast<int>(edges_.size()));
-        adjacency_[static_cast<std::size_t>(b)].push_back(static_cast<int>(edges_.size()));
         edges_.emplace_back(a, b);
     }
+    first_edge_.assign(node_count + 1, 0);
+    for (auto [a, b] : edges_) {
+        ++first_edge_[static_cast<std::size_t>(a) + 1];
+        ++first_edge_[static_cast<std::size_t>(b) + 1];
+    }
+    for (std::size_t n = 0; n < node_count; ++n) first_edge_[n + 1] += first_edge_[n];
+    edge_ids_.resize(2 * edges_.size());
+    fill_.assign(first_edge_.begin(), first_edge_.end() - 1);
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+        edge_ids_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(edges_[e].first)]++)] = static_cast<int>(e);
+        edge_ids_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(edges_[e].second)]++)] = static_cast<int>(e);
+    }
     edge_used_.assign(edges_.size(), false);
+    // An unused edge at the node, or −1.
+    auto unused_edge = [&](std::size_t node) {
+        for (int k = first_edge_[node]; k < first_edge_[node + 1]; ++k) {
+            int e = edge_ids_[static_cast<std::size_t>(k)];
+            if (!edge_used_[static_cast<std::size_t>(e)]) return e;
+        }
+        return -1;
+    };
     // 3. Walk chains: first from nodes of odd degree (open ends), then loops.
     struct Chain {
         std::vector<int> nodes;
@@ -100,12 +118,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         Chain chain{{start}, false};
         int current = start;
         for (;;) {
-            int next_edge = -1;
-            for (int e : adjacency_[static_cast<std::size_t>(current)])
-                if (!edge_used_[static_cast<std::size_t>(e)]) {
-                    next_edge = e;
-                    break;
-                }
+            int next_edge = unused_edge(static_cast<std::size_t>(current));
             if (next_edge < 0) break;
             edge_used_[static_cast<std::size_t>(next_edge)] = true;
             auto [a, b] = edges_[static_cast<std::size_t>(next_edge)];
@@ -119,14 +132,10 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         return chain;
     };
     for (std::size_t n = 0; n < node_count; ++n)
-        if (adjacency_[n].size() % 2 == 1)
-            while (std::any_of(adjacency_[n].begin(), adjacency_[n].end(),
-                               [&](int e) { return !edge_used_[static_cast<std::size_t>(e)]; }))
-                chains.push_back(walk(static_cast<int>(n)));
+        if ((first_edge_[n + 1] - first_edge_[n]) % 2 == 1)
+            while (unused_edge(n) >= 0) chains.push_back(walk(static_cast<int>(n)));
     for (std::size_t n = 0; n < node_count; ++n)
-        while (std::any_of(adjacency_[n].begin(), adjacency_[n].end(),
-                           [&](int e) { return !edge_used_[static_cast<std::size_t>(e)]; }))
-            chains.push_back(walk(static_cast<int>(n)));
+        while (unused_edge(n) >= 0) chains.push_back(walk(static_cast<int>(n)));
     // 4. Bridge open ends closer than τ (gaps between faces), nearest first.
     for (bool joined = true; joined;) {
         joined = false;

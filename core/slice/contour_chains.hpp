@@ -37,7 +37,9 @@ private:
     std::vector<int> node_first_crossing_;  // node → one of its crossings
     std::vector<int> next_crossing_;        // crossing → the next of the same node, −1
     std::vector<bool> node_on_vertex_;
-    std::vector<std::vector<int>> adjacency_;  // node → edge ids
+    std::vector<int> first_edge_;  // node → its first entry in edge_ids_ (node_count + 1)
+    std::vector<int> edge_ids_;    // the edges of every node, node after node
+    std::vector<int> fill_;        // scratch: next free entry per node
     std::vector<std::pair<int, int>> edges_;
     std::vector<bool> edge_used_;
     std::vector<std::pair<long long, long long>> table_keys_;
