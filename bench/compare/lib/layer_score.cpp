@@ -25,10 +25,9 @@ double exact_hausdorff(const std::vector<const Ring*>& rings, const std::vector<
     for (const Ring* r : rings) to_output.add(*r, true);
     to_output.build();
     to_exact.build();
-    double worst = farthest_sample(rings, to_exact, spacing);
-    for (const std::vector<Vec2>& loop : samples)
-        for (Vec2 p : loop) worst = std::max(worst, to_output.distance(p));
-    return worst;
+    std::vector<const Ring*> exact_polylines;
+    for (const std::vector<Vec2>& loop : samples) exact_polylines.push_back(&loop);
+    return std::max(farthest_sample(rings, to_exact, spacing), farthest_sample(exact_polylines, to_output, spacing));
 }
 
 }  // namespace

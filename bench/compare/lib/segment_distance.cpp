@@ -26,25 +26,37 @@ double box_distance2(Vec2 p, Vec2 lo, Vec2 hi) {
     return dx * dx + dy * dy;
 }
 
-double ring_length(const Ring& ring) {
-    double length = 0;
-    for (std::size_t k = 0; k < ring.size(); ++k) length += distance(ring[k], ring[(k + 1) % ring.size()]);
-    return length;
+// The farthest point of the edge [a, b] from `to`, given the distances da,
+// db of its ends, where it can beat `worst`: the distance is 1-Lipschitz, so
+// no point of an edge of length L gets farther than (da + db + L) / 2; edges
+// that cannot beat `worst` are skipped, the others halved until they are no
+// longer than `spacing` (then both ends count: as with samples that far apart).
+void farthest_on_edge(Vec2 a, Vec2 b, double da, double db, const SegmentDistance& to, double spacing,
+                      double& worst) {
+    worst = std::max({worst, da, db});
+    const double length = distance(a, b);
+    if (length <= spacing || (da + db + length) / 2 <= worst) return;
+    const Vec2 m = (a + b) * 0.5;
+    const double dm = to.distance(m);
+    farthest_on_edge(a, m, da, dm, to, spacing, worst);
+    farthest_on_edge(m, b, dm, db, to, spacing, worst);
 }
 
 }  // namespace
 
 double farthest_sample(const std::vector<const Ring*>& from, const SegmentDistance& to, double spacing) {
     double worst = 0;
-    for (const Ring* ring : from)
+    for (const Ring* ring : from) {
+        if (ring->empty()) continue;
+        std::vector<double> d(ring->size());
+        for (std::size_t k = 0; k < ring->size(); ++k) d[k] = to.distance((*ring)[k]);
         for (std::size_t k = 0; k < ring->size(); ++k) {
-            const Vec2 a = (*ring)[k], b = (*ring)[(k + 1) % ring->size()];
-            const double n = std::max(1.0, std::ceil(distance(a, b) / spacing));
-            for (double s = 0; s < n; ++s) worst = std::max(worst, to.distance(a + (b - a) * (s / n)));
+            const std::size_t next = (k + 1) % ring->size();
+            farthest_on_edge((*ring)[k], (*ring)[next], d[k], d[next], to, spacing, worst);
         }
+    }
     return worst;
 }
-
 
 void SegmentDistance::add(const std::vector<Vec2>& points, bool closed) {
     if (points.size() == 1) segments_.push_back({points[0], points[0]});
@@ -113,11 +125,6 @@ double SegmentDistance::distance(Vec2 p) const {
 double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const Ring*>& b, double spacing) {
     if (a.empty() && b.empty()) return 0;
     if (a.empty() || b.empty()) return -1;
-    // At most about 200,000 samples a side: the spacing grows on long outlines.
-    double length = 0;
-    for (const Ring* r : a) length += ring_length(*r);
-    for (const Ring* r : b) length += ring_length(*r);
-    spacing = std::max(spacing, length / 200000);
     SegmentDistance to_a, to_b;
     for (const Ring* r : a) to_a.add(*r, true);
     for (const Ring* r : b) to_b.add(*r, true);

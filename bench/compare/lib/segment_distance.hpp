@@ -41,12 +41,14 @@ private:
     std::vector<Node> nodes_;
 };
 
-// The farthest that points along the rings' edges, at most `spacing` apart
-// (vertices included), get from the segments of `to`.
+// How far the rings' edges get from the segments of `to`: within `spacing`
+// of the farthest point, as sampling every `spacing` would find it, but by
+// branch and bound: vertices first, and an edge is halved only while it
+// might hold a point farther than the farthest found so far.
 double farthest_sample(const std::vector<const Ring*>& from, const SegmentDistance& to, double spacing);
 
-// The symmetric Hausdorff distance between two sets of closed rings, each
-// sampled every `spacing` along its edges (0 when both are empty, −1 when
+// The symmetric Hausdorff distance between two sets of closed rings, within
+// `spacing` (see farthest_sample) (0 when both are empty, −1 when
 // exactly one is).
 double ring_hausdorff(const std::vector<const Ring*>& a, const std::vector<const Ring*>& b, double spacing);
 

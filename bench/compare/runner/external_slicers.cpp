@@ -2,6 +2,7 @@
 #include "bench/compare/runner/external_slicers.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -68,9 +69,19 @@ struct ProcessTime {
     double wall_s = 0, cpu_s = 0;
 };
 
-// Runs the program with its output sent to /dev/null; the CPU time is the
-// child's own (user + system), from wait4.
+// Runs the program with its output sent to /dev/null, on one CPU (the one
+// this thread is on: a child inherits the affinity of the thread that
+// spawns it, and PrusaSlicer's thread pool sizes itself by it); the CPU time
+// is the child's own (user + system), from wait4.
 ProcessTime run_process(const std::vector<std::string>& argv) {
+    cpu_set_t before, one;
+    const int cpu = sched_getcpu();
+    const bool pinned = cpu >= 0 && sched_getaffinity(0, sizeof before, &before) == 0;
+    if (pinned) {
+        CPU_ZERO(&one);
+        CPU_SET(static_cast<std::size_t>(cpu), &one);
+        sched_setaffinity(0, sizeof one, &one);
+    }
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
@@ -83,6 +94,7 @@ ProcessTime run_process(const std::vector<std::string>& argv) {
     pid_t pid = 0;
     const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    if (pinned) sched_setaffinity(0, sizeof before, &before);
     if (rc != 0) return out;
     int status = 0;
     rusage usage{};
@@ -111,7 +123,7 @@ std::vector<std::string> prusa_command(const std::string& program, const std::st
 
 std::vector<std::string> cura_command(const std::string& program, const std::string& definition,
                                       const std::string& stl, const std::string& gcode) {
-    std::vector<std::string> cmd{program, "slice", "-j", definition};
+    std::vector<std::string> cmd{program, "slice", "-m1", "-j", definition};
     for (const char* s : {"layer_height=0.2", "layer_height_0=0.2", "line_width=0.4", "wall_line_width_0=0.4",
                           "wall_line_count=1", "infill_sparse_density=0", "top_layers=0", "bottom_layers=0",
                           "adhesion_type=none", "support_enable=false", "machine_width=400", "machine_depth=400",
@@ -211,7 +223,8 @@ std::string describe(const ExternalSlicers& found) {
 }
 
 std::string external_settings_description() {
-    return "layer height 0.2 mm (first layer too), one outer wall of 0.4 mm, no infill, no top/bottom skins, "
+    return "one thread (CuraEngine -m1; PrusaSlicer started on one CPU, so its thread pool has one worker), "
+           "layer height 0.2 mm (first layer too), one outer wall of 0.4 mm, no infill, no top/bottom skins, "
            "no skirt/brim/support, 400 mm bed; everything else at the program's defaults";
 }
 

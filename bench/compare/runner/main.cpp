@@ -165,6 +165,18 @@ std::vector<RunResult> run_tasks(const std::vector<std::function<RunResult()>>& 
     return results;
 }
 
+// The largest entries of where the time went (per model × stage × method × tolerance), for profiling.
+void print_largest_costs(const RunResult& result, std::size_t how_many) {
+    std::vector<Cost> costs = result.costs;
+    for (const ExternalRun& e : result.external)
+        costs.push_back({e.model, std::string(method_name(e.method)) + " process", e.method, e.tolerance, 1e3 * e.cpu_s});
+    std::sort(costs.begin(), costs.end(), [](const Cost& a, const Cost& b) { return a.cpu_ms > b.cpu_ms; });
+    std::fprintf(stderr, "largest CPU costs:\n");
+    for (std::size_t k = 0; k < std::min(how_many, costs.size()); ++k)
+        std::fprintf(stderr, "  %8.2f s  %s %s %s %g\n", costs[k].cpu_ms / 1e3, costs[k].model.c_str(),
+                     costs[k].stage.c_str(), method_name(costs[k].method), costs[k].tolerance);
+}
+
 int run(int argc, char** argv) {
     Options o = parse(argc, argv);
     RunContext context;
@@ -222,6 +234,7 @@ int run(int argc, char** argv) {
     context.child_cpu_seconds = cpu_seconds(RUSAGE_CHILDREN);
     context.load_at_end = load_average();
     write_report(result, o.plan, context, o.markdown, o.svg_dir, o.svg_link);
+    print_largest_costs(result, 20);
     std::size_t point_errors = 0;
     for (const Row& r : result.rows)
         if (r.method == Method::point_based && !r.topology_errors.empty()) ++point_errors;
