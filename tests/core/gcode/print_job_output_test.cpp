@@ -101,21 +101,14 @@ Box2 layer_box(const Job& j, Solid solid, int layer) {
     return box;
 }
 
-class PrintJobOutput : public ::testing::TestWithParam<Case> {
-protected:
-    const Job& job() { return job_for(GetParam()); }
-};
-
-TEST_P(PrintJobOutput, EveryLinePassesTheFramingRulesAndIsUnderstood) {
-    const Job& j = job();
+void every_line_passes_the_framing_rules_and_is_understood(const Case&, const Job& j) {
     ASSERT_GT(j.line_count, 100u);
     EXPECT_TRUE(j.framing_errors.empty()) << j.framing_errors.front();
     EXPECT_TRUE(j.program.errors.empty()) << j.program.errors.front();
     EXPECT_EQ(j.program.layer_count, j.layers);
 }
 
-TEST_P(PrintJobOutput, ExtrusionStaysInsideTheExactSectionGrownByOneLineWidth) {
-    const Job& j = job();
+void extrusion_stays_inside_the_exact_section_grown_by_one_line_width(const Case& c, const Job& j) {
     const double w = j.settings.line_width_mm;
     std::size_t checked = 0;
     for (const Move& m : j.program.moves) {
@@ -125,7 +118,7 @@ TEST_P(PrintJobOutput, ExtrusionStaysInsideTheExactSectionGrownByOneLineWidth) {
         const int steps = std::max(1, static_cast<int>(std::ceil(xy_length(m) / 0.05)));
         for (int k = 0; k <= steps; ++k) {
             Vec2 p = m.from.xy() + (m.to.xy() - m.from.xy()) * (static_cast<double>(k) / steps) - j.offset;
-            double d = testing::signed_distance(GetParam().solid, z, p);
+            double d = testing::signed_distance(c.solid, z, p);
             ASSERT_LE(d, w + 1e-3) << "line " << m.line << " layer " << m.layer << " at (" << p.x << ", " << p.y << ")";
             ++checked;
         }
@@ -133,8 +126,7 @@ TEST_P(PrintJobOutput, ExtrusionStaysInsideTheExactSectionGrownByOneLineWidth) {
     EXPECT_GT(checked, 1000u);
 }
 
-TEST_P(PrintJobOutput, EverythingStaysInsideTheBuildVolume) {
-    const Job& j = job();
+void everything_stays_inside_the_build_volume(const Case&, const Job& j) {
     for (const Move& m : j.program.moves) {
         for (Vec3 p : {m.from, m.to}) {
             ASSERT_TRUE(p.x >= 0 && p.x <= j.settings.bed_x_mm && p.y >= 0 && p.y <= j.settings.bed_y_mm &&
@@ -144,8 +136,7 @@ TEST_P(PrintJobOutput, EverythingStaysInsideTheBuildVolume) {
     }
 }
 
-TEST_P(PrintJobOutput, ZStepsExactlyByTheLayerHeight) {
-    const Job& j = job();
+void z_steps_exactly_by_the_layer_height(const Case&, const Job& j) {
     const double h = j.settings.layer_height_mm;
     int last_layer = -1;
     for (const Move& m : j.program.moves) {
@@ -160,8 +151,7 @@ TEST_P(PrintJobOutput, ZStepsExactlyByTheLayerHeight) {
     EXPECT_EQ(last_layer, j.layers - 1);
 }
 
-TEST_P(PrintJobOutput, FilamentMatchesLengthTimesWidthTimesHeightOverFilamentArea) {
-    const Job& j = job();
+void filament_matches_length_times_width_times_height_over_filament_area(const Case&, const Job& j) {
     const double per_mm = filament_per_mm(j.settings);
     double total_expected = 0, total_seen = 0;
     for (const Move& m : j.program.moves) {
@@ -174,8 +164,7 @@ TEST_P(PrintJobOutput, FilamentMatchesLengthTimesWidthTimesHeightOverFilamentAre
     EXPECT_NEAR(total_seen, total_expected, 1e-3 * total_expected);
 }
 
-TEST_P(PrintJobOutput, TravelNeverExtrudesAndLongTravelsAreRetracted) {
-    const Job& j = job();
+void travel_never_extrudes_and_long_travels_are_retracted(const Case&, const Job& j) {
     const double r = j.settings.retract_length_mm;
     bool retracted = false;
     std::size_t retractions = 0;
@@ -206,8 +195,7 @@ TEST_P(PrintJobOutput, TravelNeverExtrudesAndLongTravelsAreRetracted) {
     EXPECT_GT(retractions, 0u);
 }
 
-TEST_P(PrintJobOutput, WallsAreClosedLoops) {
-    const Job& j = job();
+void walls_are_closed_loops(const Case&, const Job& j) {
     std::size_t loops = 0;
     const Move* first = nullptr;
     const Move* last = nullptr;
@@ -247,26 +235,24 @@ bool in_skin_zone(const Job& j, Solid solid, int layer, Vec2 p) {
     return false;
 }
 
-TEST_P(PrintJobOutput, TopAndBottomSkinsAreSolid) {
-    const Job& j = job();
-    const Solid solid = GetParam().solid;
+void top_and_bottom_skins_are_solid(const Case& c, const Job& j) {
+    const Solid solid = c.solid;
     const double w = j.settings.line_width_mm;
     std::size_t layers_checked = 0;
     for (int layer = 0; layer < j.layers; ++layer) {
         if (testing::inscribed_radius(solid, j.model_z(layer)) < 2 * w) continue;  // no room for a line
-        testing::Coverage c = testing::measure_coverage(
+        testing::Coverage skin = testing::measure_coverage(
             layer_segments(j, layer, false), w / 2 + 0.005, layer_box(j, solid, layer), 0.1,
             [&](Vec2 p) { return in_skin_zone(j, solid, layer, p); });
-        if (c.wanted < 100) continue;  // under 1 mm² of skin
+        if (skin.wanted < 100) continue;  // under 1 mm² of skin
         ++layers_checked;
-        EXPECT_GE(c.fraction(), 0.95) << "layer " << layer << ": " << c.covered << " of " << c.wanted;
+        EXPECT_GE(skin.fraction(), 0.95) << "layer " << layer << ": " << skin.covered << " of " << skin.wanted;
     }
     EXPECT_GE(layers_checked, static_cast<std::size_t>(j.settings.top_layers + j.settings.bottom_layers));
 }
 
-TEST_P(PrintJobOutput, InfillCoverageMatchesTheDensity) {
-    const Job& j = job();
-    const Solid solid = GetParam().solid;
+void infill_coverage_matches_the_density(const Case& c, const Job& j) {
+    const Solid solid = c.solid;
     const double w = j.settings.line_width_mm;
     const double margin = (j.settings.wall_count + 1) * w;
     const double d = j.settings.infill_density_percent / 100;
@@ -284,6 +270,35 @@ TEST_P(PrintJobOutput, InfillCoverageMatchesTheDensity) {
     }
     ASSERT_GT(total.wanted, 5000u) << "too little sparse infill area to measure";
     EXPECT_NEAR(total.fraction(), expected, 0.03);
+}
+
+// Every rule above, run on one job: CTest runs each test in a process of its
+// own, so one test per solid and profile makes each job once (nine tests per
+// case made it nine times); a failure names its rule.
+struct Rule {
+    const char* name;
+    void (*check)(const Case&, const Job&);
+};
+const Rule rules[] = {
+    {"EveryLinePassesTheFramingRulesAndIsUnderstood", &every_line_passes_the_framing_rules_and_is_understood},
+    {"ExtrusionStaysInsideTheExactSectionGrownByOneLineWidth", &extrusion_stays_inside_the_exact_section_grown_by_one_line_width},
+    {"EverythingStaysInsideTheBuildVolume", &everything_stays_inside_the_build_volume},
+    {"ZStepsExactlyByTheLayerHeight", &z_steps_exactly_by_the_layer_height},
+    {"FilamentMatchesLengthTimesWidthTimesHeightOverFilamentArea", &filament_matches_length_times_width_times_height_over_filament_area},
+    {"TravelNeverExtrudesAndLongTravelsAreRetracted", &travel_never_extrudes_and_long_travels_are_retracted},
+    {"WallsAreClosedLoops", &walls_are_closed_loops},
+    {"TopAndBottomSkinsAreSolid", &top_and_bottom_skins_are_solid},
+    {"InfillCoverageMatchesTheDensity", &infill_coverage_matches_the_density},
+};
+
+class PrintJobOutput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PrintJobOutput, KeepsEveryRuleAPrinterReliesOn) {
+    const Job& j = job_for(GetParam());
+    for (const Rule& rule : rules) {
+        SCOPED_TRACE(rule.name);
+        rule.check(GetParam(), j);
+    }
 }
 
 std::vector<Case> all_cases() {
