@@ -1,6 +1,8 @@
 // OpenCASCADE's view of a shared STEP model (see occt_shape.hpp).
 #include "bench/compare/cad/occt_shape.hpp"
 
+#include "bench/compare/lib/clipper_rings.hpp"
+
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Section.hxx>
@@ -33,24 +35,8 @@ namespace lamina::compare {
 namespace {
 
 using Loop = std::vector<Vec2>;
-constexpr double kScale = 1e6;        // Clipper units per mm
 constexpr double kPlanarSide = 2e-4;  // the closure at a planar height: sections this far below and above
 constexpr double kTouchArtifact = 0.01;  // mm²: see OcctShape::section
-
-ClipperLib::Path to_path(const Loop& loop) {
-    ClipperLib::Path path;
-    for (Vec2 p : loop)
-        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * kScale)),
-                          static_cast<ClipperLib::cInt>(std::llround(p.y * kScale)));
-    return path;
-}
-
-Ring to_ring(const ClipperLib::Path& path) {
-    Ring ring;
-    for (const ClipperLib::IntPoint& p : path)
-        ring.push_back({static_cast<double>(p.X) / kScale, static_cast<double>(p.Y) / kScale});
-    return ring;
-}
 
 // The points of one edge within `chord`, in the wire's direction.
 std::vector<Vec2> edge_points(const TopoDS_Edge& edge, double chord) {
@@ -94,7 +80,7 @@ std::vector<Loop> section_loops(const TopoDS_Shape& solid, double z, double chor
 // The material of one solid at z: its loops filled even-odd.
 ClipperLib::Paths solid_material(const TopoDS_Shape& solid, double z, double chord) {
     ClipperLib::Clipper fill;
-    for (const Loop& l : section_loops(solid, z, chord)) fill.AddPath(to_path(l), ClipperLib::ptSubject, true);
+    for (const Loop& l : section_loops(solid, z, chord)) fill.AddPath(to_clipper(l), ClipperLib::ptSubject, true);
     ClipperLib::Paths filled;
     fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
     return filled;
@@ -110,38 +96,24 @@ ClipperLib::Paths united(const ClipperLib::Paths& pieces, double closing_mm) {
     uni.Execute(ClipperLib::ctUnion, all, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     ClipperLib::ClipperOffset grow;
     grow.AddPaths(all, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
-    grow.Execute(grown, closing_mm * kScale);
+    grow.Execute(grown, closing_mm * kClipperScale);
     ClipperLib::ClipperOffset shrink;
     shrink.AddPaths(grown, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
-    shrink.Execute(out, -closing_mm * kScale);
+    shrink.Execute(out, -closing_mm * kClipperScale);
     return out;
 }
 
-void collect(const ClipperLib::PolyNode& node, std::vector<Region>& out) {
-    for (const ClipperLib::PolyNode* outer : node.Childs) {
-        Region region;
-        region.outer = to_ring(outer->Contour);
-        for (const ClipperLib::PolyNode* hole : outer->Childs) {
-            region.holes.push_back(to_ring(hole->Contour));
-            collect(*hole, out);
-        }
-        out.push_back(std::move(region));
-    }
-}
-
-std::vector<Region> regions_of(const ClipperLib::Paths& material) {
+std::vector<Region> regions_of_material(const ClipperLib::Paths& material) {
     ClipperLib::Clipper c;
     c.AddPaths(material, ClipperLib::ptSubject, true);
     ClipperLib::PolyTree tree;
     c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    std::vector<Region> regions;
-    collect(tree, regions);
-    return regions;
+    return regions_of(static_cast<const ClipperLib::PolyNode&>(tree));
 }
 
 ClipperLib::Paths region_paths(const Region& r) {
-    ClipperLib::Paths paths{to_path(r.outer)};
-    for (const Ring& h : r.holes) paths.push_back(to_path(h));
+    ClipperLib::Paths paths{to_clipper(r.outer)};
+    for (const Ring& h : r.holes) paths.push_back(to_clipper(h));
     return paths;
 }
 
@@ -163,7 +135,7 @@ ClipperLib::Paths face_area(const TopoDS_Face& face, double chord) {
             const std::vector<Vec2> run = edge_points(e.Current(), chord);
             loop.insert(loop.end(), run.begin(), run.end());
         }
-        if (loop.size() >= 3) fill.AddPath(to_path(loop), ClipperLib::ptSubject, true);
+        if (loop.size() >= 3) fill.AddPath(to_clipper(loop), ClipperLib::ptSubject, true);
     }
     ClipperLib::Paths filled;
     fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
@@ -236,7 +208,7 @@ PolygonSection OcctShape::section(double z, double chord) const {
         }
     PolygonSection out;
     out.z = z;
-    out.regions = regions_of(united(pieces, 5 * chord + (faces_in_plane.empty() ? 0 : kPlanarSide)));
+    out.regions = regions_of_material(united(pieces, 5 * chord + (faces_in_plane.empty() ? 0 : kPlanarSide)));
     if (faces_in_plane.empty()) return out;
     ClipperLib::Paths in_plane;
     for (const TopoDS_Face& f : faces_in_plane) {
@@ -252,12 +224,12 @@ PolygonSection OcctShape::section(double z, double chord) const {
         common.Execute(ClipperLib::ctIntersection, overlap, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
         double area = 0;
         for (const auto& p : overlap) area += std::abs(ClipperLib::Area(p));
-        r.planar = area / (kScale * kScale) > 1e-6;
+        r.planar = area / (kClipperScale * kClipperScale) > 1e-6;
         // A small piece without a planar face is where a curved face touches
         // the plane at a point (a pole): the sections beside the plane give it
         // an area of order kPlanarSide · radius; in the plane it has none.
-        std::erase_if(r.holes, [](const Ring& h) { return std::abs(ClipperLib::Area(to_path(h))) < kTouchArtifact * kScale * kScale; });
-        if (r.planar || std::abs(ClipperLib::Area(to_path(r.outer))) >= kTouchArtifact * kScale * kScale)
+        std::erase_if(r.holes, [](const Ring& h) { return std::abs(ClipperLib::Area(to_clipper(h))) < kTouchArtifact * kClipperScale * kClipperScale; });
+        if (r.planar || std::abs(ClipperLib::Area(to_clipper(r.outer))) >= kTouchArtifact * kClipperScale * kClipperScale)
             kept.push_back(std::move(r));
     }
     out.regions = std::move(kept);

@@ -1,6 +1,8 @@
 // Outer walls from G-code and the contours they bound (see gcode_walls.hpp).
 #include "bench/compare/lib/gcode_walls.hpp"
 
+#include "bench/compare/lib/clipper_rings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -11,7 +13,6 @@
 namespace lamina::compare {
 namespace {
 
-constexpr double kScale = 1e6;  // Clipper units per mm
 
 // The number after `letter` among the words of a G-code line, if present.
 std::optional<double> word(std::string_view line, char letter) {
@@ -95,33 +96,6 @@ struct Reader {
     }
 };
 
-ClipperLib::Path to_path(const std::vector<Vec2>& loop, Vec2 shift) {
-    ClipperLib::Path path;
-    for (Vec2 p : loop)
-        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround((p.x + shift.x) * kScale)),
-                          static_cast<ClipperLib::cInt>(std::llround((p.y + shift.y) * kScale)));
-    return path;
-}
-
-Ring to_ring(const ClipperLib::Path& path) {
-    Ring ring;
-    for (const ClipperLib::IntPoint& p : path)
-        ring.push_back({static_cast<double>(p.X) / kScale, static_cast<double>(p.Y) / kScale});
-    return ring;
-}
-
-void collect(const ClipperLib::PolyNode& node, std::vector<Region>& out) {
-    for (const ClipperLib::PolyNode* outer : node.Childs) {
-        Region region;
-        region.outer = to_ring(outer->Contour);
-        for (const ClipperLib::PolyNode* hole : outer->Childs) {
-            region.holes.push_back(to_ring(hole->Contour));
-            collect(*hole, out);
-        }
-        out.push_back(std::move(region));
-    }
-}
-
 }  // namespace
 
 std::vector<WallLayer> read_outer_walls(std::string_view gcode, const std::vector<std::string>& wall_types) {
@@ -140,19 +114,19 @@ std::vector<WallLayer> read_outer_walls(std::string_view gcode, const std::vecto
 
 Layer contour_from_walls(const WallLayer& walls, double half_line_width, Vec2 shift, double z) {
     ClipperLib::Clipper fill;
-    for (const std::vector<Vec2>& loop : walls.loops) fill.AddPath(to_path(loop, shift), ClipperLib::ptSubject, true);
+    for (const std::vector<Vec2>& loop : walls.loops) fill.AddPath(to_clipper(loop, shift), ClipperLib::ptSubject, true);
     ClipperLib::Paths filled, grown;
     fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
     ClipperLib::ClipperOffset offset(4.0);
     offset.AddPaths(filled, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
-    offset.Execute(grown, half_line_width * kScale);
+    offset.Execute(grown, half_line_width * kClipperScale);
     ClipperLib::Clipper tidy;
     tidy.AddPaths(grown, ClipperLib::ptSubject, true);
     ClipperLib::PolyTree tree;
     tidy.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     Layer layer;
     layer.z = z;
-    collect(tree, layer.regions);
+    layer.regions = regions_of(tree);
     return layer;
 }
 

@@ -1,6 +1,7 @@
 // Scoring against a polygon section (see polygon_score.hpp).
 #include "bench/compare/lib/polygon_score.hpp"
 
+#include "bench/compare/lib/clipper_rings.hpp"
 #include "bench/compare/lib/segment_distance.hpp"
 
 #include <algorithm>
@@ -36,15 +37,12 @@ double farthest_vertex(const Ring& ring, const SegmentDistance& exact_outer) {
 // thinner than the manufacturing resolution, it may be dropped (as the
 // analytic oracle lets a slicer drop regions and holes thinner than τ).
 bool thinner_than(const Ring& ring, double tolerance) {
-    ClipperLib::Path path;
-    for (Vec2 p : ring)
-        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * 1e6)),
-                          static_cast<ClipperLib::cInt>(std::llround(p.y * 1e6)));
+    ClipperLib::Path path = to_clipper(ring);
     if (!ClipperLib::Orientation(path)) ClipperLib::ReversePath(path);
     ClipperLib::ClipperOffset shrink;
     shrink.AddPath(path, ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
     ClipperLib::Paths inner;
-    shrink.Execute(inner, -tolerance / 2 * 1e6);
+    shrink.Execute(inner, -tolerance / 2 * kClipperScale);
     return inner.empty();
 }
 

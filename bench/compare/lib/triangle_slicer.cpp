@@ -1,6 +1,8 @@
 // Triangle–plane slicing with id-based chaining (see triangle_slicer.hpp).
 #include "bench/compare/lib/triangle_slicer.hpp"
 
+#include "bench/compare/lib/clipper_rings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,8 +14,6 @@
 
 namespace lamina::compare {
 namespace {
-
-constexpr double kClipperScale = 1e6;  // nanometres
 
 struct Segment {
     Vec2 from, to;
@@ -116,23 +116,6 @@ std::vector<Ring> chain(const std::vector<Segment>& segments, double max_gap, Tr
     return loops;
 }
 
-ClipperLib::Path to_path(const Ring& ring) {
-    ClipperLib::Path path;
-    path.reserve(ring.size());
-    for (Vec2 p : ring)
-        path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * kClipperScale)),
-                          static_cast<ClipperLib::cInt>(std::llround(p.y * kClipperScale)));
-    return path;
-}
-
-Ring to_ring(const ClipperLib::Path& path) {
-    Ring ring;
-    ring.reserve(path.size());
-    for (const ClipperLib::IntPoint& p : path)
-        ring.push_back({static_cast<double>(p.X) / kClipperScale, static_cast<double>(p.Y) / kClipperScale});
-    return ring;
-}
-
 bool inside(Vec2 p, const Ring& ring) {
     bool in = false;
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
@@ -142,19 +125,14 @@ bool inside(Vec2 p, const Ring& ring) {
     return in;
 }
 
-void collect(const ClipperLib::PolyNode& node, const std::vector<Vec2>& in_plane, std::vector<Region>& out) {
-    for (const ClipperLib::PolyNode* outer : node.Childs) {
-        Region region;
-        region.outer = to_ring(outer->Contour);
-        for (const ClipperLib::PolyNode* hole : outer->Childs) region.holes.push_back(to_ring(hole->Contour));
+// A region is planar when a triangle lying in the plane is inside its material.
+void flag_planar(std::vector<Region>& regions, const std::vector<Vec2>& in_plane) {
+    for (Region& region : regions)
         for (Vec2 c : in_plane) {
             bool in_hole = false;
             for (const Ring& h : region.holes) in_hole = in_hole || inside(c, h);
             region.planar = region.planar || (inside(c, region.outer) && !in_hole);
         }
-        out.push_back(std::move(region));
-        for (const ClipperLib::PolyNode* hole : outer->Childs) collect(*hole, in_plane, out);
-    }
 }
 
 }  // namespace
@@ -209,12 +187,13 @@ Layer TriangleSlicer::slice(double z, TriangleSliceStats* stats_out) const {
 
     ClipperLib::Clipper clipper;
     for (const Ring& loop : loops)
-        if (loop.size() >= 3) clipper.AddPath(to_path(loop), ClipperLib::ptSubject, true);
+        if (loop.size() >= 3) clipper.AddPath(to_clipper(loop), ClipperLib::ptSubject, true);
     ClipperLib::PolyTree tree;
     clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     Layer layer;
     layer.z = z;
-    collect(tree, in_plane, layer.regions);
+    layer.regions = regions_of(tree);
+    flag_planar(layer.regions, in_plane);
     if (stats.chains_dropped > 0)
         layer.warnings.push_back(std::to_string(stats.chains_dropped) + " open contour(s) dropped at z=" +
                                  std::to_string(z));
