@@ -34,7 +34,10 @@ struct LayerSlicer::Engine {
 
     Engine(const PatchIndex& i, const SliceSettings& s) : index(&i), settings(s), sweep(i) {}
     Layer slice(double z, SliceDiagnostics* diagnostics);
-    std::vector<Ring> planar_outlines(const Model& model, double z, double tau);
+    // The outlines of the in-plane tiny patches of faces not wholly in the
+    // plane; `faces` receives each whole in-plane face's outline rings.
+    std::vector<Ring> planar_outlines(const Model& model, double z, double tau,
+                                      std::vector<std::vector<Ring>>& faces);
     void slice_body(int body, double z, Layer& layer, std::vector<Ring>& loops,
                     std::vector<std::pair<int, Ring>>& body_loops,
                     std::vector<std::pair<int, Touch>>& touches, SliceDiagnostics* diagnostics);
@@ -115,7 +118,8 @@ void LayerSlicer::Engine::slice_body(int body, double z, Layer& layer, std::vect
 
 // One outline per in-plane face where the whole face lies in the plane,
 // else the outlines of its in-plane tiny patches.
-std::vector<Ring> LayerSlicer::Engine::planar_outlines(const Model& model, double z, double tau) {
+std::vector<Ring> LayerSlicer::Engine::planar_outlines(const Model& model, double z, double tau,
+                                                       std::vector<std::vector<Ring>>& face_outlines) {
     std::vector<Ring> planar;
     std::set<std::pair<int, int>> faces;
     for (const InPlaneFootprint& footprint : samples.footprints) faces.emplace(footprint.body, footprint.face);
@@ -126,7 +130,7 @@ std::vector<Ring> LayerSlicer::Engine::planar_outlines(const Model& model, doubl
             tau);
         if (!outline) continue;
         whole.emplace(body, face);
-        planar.insert(planar.end(), outline->begin(), outline->end());
+        face_outlines.push_back(std::move(*outline));
     }
     for (const InPlaneFootprint& footprint : samples.footprints)
         if (!whole.count({footprint.body, footprint.face}) && footprint.outline.size() >= 3)
@@ -163,9 +167,10 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     std::vector<std::pair<int, Touch>> touches;
     for (int body : bodies) slice_body(body, z, layer, loops, body_loops, touches, diagnostics);
 
-    std::vector<Ring> planar = planar_outlines(model, z, tau);
+    std::vector<std::vector<Ring>> planar_faces;
+    std::vector<Ring> planar = planar_outlines(model, z, tau, planar_faces);
     // Holes thinner than τ/10 are gaps between faces, bridged (issue 3).
-    layer.regions = union_regions(loops, planar, tau / 10);
+    layer.regions = union_regions(loops, planar, planar_faces, tau / 10);
     // A touch strictly inside another body's material is inside the union: not a touch.
     for (auto& [body, touch] : touches) {
         bool inside_other = std::all_of(touch.points.begin(), touch.points.end(), [&](Vec2 p) {

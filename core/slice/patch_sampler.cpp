@@ -9,6 +9,7 @@
 #include "core/nurbs/knot_vector.hpp"
 #include "core/nurbs/patch_bounds.hpp"
 #include "core/slice/patch_halving.hpp"
+#include "core/slice/tangent_points.hpp"
 #include "core/slice/trim_region.hpp"
 
 namespace lamina {
@@ -188,6 +189,34 @@ int PatchSampler::add_crossing(const BezierPatch& piece, int i, int j, bool alon
     return static_cast<int>(out.crossings.size()) - 1;
 }
 
+// Cell (i, j)'s edge 0 bottom (along s at j), 1 right (along t at i + 1),
+// 2 top (along s at j + 1), 3 left (along t at i): its crossing's (s, t).
+Vec2 PatchSampler::cell_edge_crossing(int i, int j, int edge) {
+    const int ei = edge == 1 ? i + 1 : i, ej = edge == 2 ? j + 1 : j;
+    const bool along_t = edge == 1 || edge == 3;
+    const int ni = along_t ? ei : ei + 1, nj = along_t ? ej + 1 : ej;
+    const double h0 = snap(grid_.z_at(ei, ej) - z_), h1 = snap(grid_.z_at(ni, nj) - z_);
+    double s = 0, t = 0;
+    Vec3 point;
+    grid_.edge_crossing(ei, ej, along_t, z_, h0, h1, s, t, point);
+    return {s, t};
+}
+
+int PatchSampler::add_trim_end(const BezierPatch& piece, int i, int j, int kept_edge,
+                               int dropped_edge, LayerSamples& out) {
+    const ParamRect& r = piece.domain;
+    auto face_uv = [&](Vec2 st) { return Vec2{r.u_at(st.x), r.v_at(st.y)}; };
+    const Vec2 uv = trim_exit(face_->trim, face_uv(cell_edge_crossing(i, j, kept_edge)),
+                              face_uv(cell_edge_crossing(i, j, dropped_edge)));
+    const double s = r.u1 > r.u0 ? (uv.x - r.u0) / (r.u1 - r.u0) : 0.0;
+    const double t = r.v1 > r.v0 ? (uv.y - r.v0) / (r.v1 - r.v0) : 0.0;
+    double ts = 0, tt = 0;
+    to_tiny(piece, s, t, ts, tt);
+    out.crossings.push_back(Crossing{patch_point(piece, s, t).xy(), tiny_, ts, tt, tiny_->body, tiny_->face,
+                                     face_->reversed, false});
+    return static_cast<int>(out.crossings.size()) - 1;
+}
+
 void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerSamples& out) {
     grid_.evaluate(piece, ns, nt);
     heights_.resize(static_cast<std::size_t>(ns * nt));
@@ -203,6 +232,11 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
             Vec3 p = grid_.at(i, j);
             if (changes_cell(p, height)) add_sample(piece, s_of(i), t_of(j), p, height, false, out);
         }
+    // Touches between grid points: samples exactly on the plane.
+    for (Vec2 st : tangent_points(piece, z_, heights_, ns, nt, tau_)) {
+        const Vec3 p = patch_point(piece, st.x, st.y);
+        if (kept(piece, st.x, st.y) && changes_cell(p, 0.0)) add_sample(piece, st.x, st.y, p, 0.0, false, out);
+    }
     // Crossings on grid edges: +1 side is height >= 0.
     edge_s_.assign(static_cast<std::size_t>(ns * nt), -1);
     edge_t_.assign(static_cast<std::size_t>(ns * nt), -1);
@@ -224,9 +258,16 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
             int bottom = es(i, j), top = es(i, j + 1), left = et(i, j), right = et(i + 1, j);
             int present = (bottom != -1) + (top != -1) + (left != -1) + (right != -1);
             if (present == 2) {
-                int found[2], k = 0;
-                for (int e : {bottom, right, top, left})
-                    if (e != -1) found[k++] = e;
+                int found[2], k = 0, edge[2] = {0, 0};
+                const int ids[4] = {bottom, right, top, left};
+                for (int e = 0; e < 4; ++e)
+                    if (ids[e] != -1) edge[k] = e, found[k++] = ids[e];
+                if ((found[0] == -2) != (found[1] == -2)) {
+                    // The contour leaves the trim inside this cell: end it on the trim.
+                    const bool first_kept = found[0] >= 0;
+                    found[first_kept ? 1 : 0] = add_trim_end(piece, i, j, edge[first_kept ? 0 : 1],
+                                                             edge[first_kept ? 1 : 0], out);
+                }
                 link(found[0], found[1]);
             } else if (present == 4) {
                 double centre = patch_point(piece, (s_of(i) + s_of(i + 1)) / 2,

@@ -46,6 +46,12 @@ private:
     int add_crossing(const BezierPatch& piece, int i, int j, bool along_t, double h0, double h1,
                      LayerSamples& out);
     bool kept(const BezierPatch& piece, double s, double t) const;
+    // A crossing where the contour through grid cell (i, j) leaves the face's
+    // trim, between the crossing on its edge `kept_edge` (inside) and the one
+    // on `dropped_edge` (outside); see trim_exit.
+    int add_trim_end(const BezierPatch& piece, int i, int j, int kept_edge, int dropped_edge,
+                     LayerSamples& out);
+    Vec2 cell_edge_crossing(int i, int j, int edge);
     // False if a sample at p with this height would change nothing in the
     // layer's cell grid after the piece's samples stored so far (see .cpp).
     bool changes_cell(Vec3 p, double height);

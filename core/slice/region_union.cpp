@@ -75,19 +75,60 @@ int winding_number(const Ring& ring, Vec2 p) {
     return winding;
 }
 
+namespace {
+
+// The union of the in-plane material: each footprint (made counter-clockwise)
+// and each face (its own rings, non-zero) filled on its own, then united.
+ClipperLib::Paths planar_material(const std::vector<Ring>& planar_outlines,
+                                  const std::vector<std::vector<Ring>>& planar_faces) {
+    std::vector<ClipperLib::Paths> groups;
+    ClipperLib::Paths footprints;
+    for (const Ring& ring : planar_outlines)
+        if (ring.size() >= 3) footprints.push_back(to_path(ring, true));
+    if (!footprints.empty()) groups.push_back(std::move(footprints));
+    for (const std::vector<Ring>& face : planar_faces) {
+        ClipperLib::Paths rings, filled;
+        for (const Ring& ring : face)
+            if (ring.size() >= 3) rings.push_back(to_path(ring, false));
+        ClipperLib::SimplifyPolygons(rings, filled, ClipperLib::pftNonZero);
+        if (!filled.empty()) groups.push_back(std::move(filled));
+    }
+    ClipperLib::Paths united;
+    for (const ClipperLib::Paths& group : groups) {
+        ClipperLib::Clipper clipper;
+        clipper.AddPaths(united, ClipperLib::ptSubject, true);
+        clipper.AddPaths(group, ClipperLib::ptClip, true);
+        ClipperLib::Paths next;
+        clipper.Execute(ClipperLib::ctUnion, next, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+        united = std::move(next);
+    }
+    return united;
+}
+
+}  // namespace
+
 std::vector<Region> union_regions(const std::vector<Ring>& loops,
                                   const std::vector<Ring>& planar_outlines,
+                                  double min_hole_width_mm) {
+    return union_regions(loops, planar_outlines, {}, min_hole_width_mm);
+}
+
+std::vector<Region> union_regions(const std::vector<Ring>& loops,
+                                  const std::vector<Ring>& planar_outlines,
+                                  const std::vector<std::vector<Ring>>& planar_faces,
                                   double min_hole_width_mm) {
     ClipperLib::Paths subject;
     for (const Ring& ring : loops)
         if (ring.size() >= 3) subject.push_back(to_path(ring, false));
-    ClipperLib::Paths planar;
+    const ClipperLib::Paths planar = planar_material(planar_outlines, planar_faces);
+    // For the shared boundaries: footprints counter-clockwise, faces' rings as
+    // oriented (a hole clockwise, antiparallel to a rod that fills it).
     std::vector<Ring> planar_ccw;
-    for (const Ring& ring : planar_outlines) {
-        if (ring.size() < 3) continue;
-        planar.push_back(to_path(ring, true));
-        planar_ccw.push_back(signed_area(ring) < 0 ? Ring(ring.rbegin(), ring.rend()) : ring);
-    }
+    for (const Ring& ring : planar_outlines)
+        if (ring.size() >= 3) planar_ccw.push_back(signed_area(ring) < 0 ? Ring(ring.rbegin(), ring.rend()) : ring);
+    for (const std::vector<Ring>& face : planar_faces)
+        for (const Ring& ring : face)
+            if (ring.size() >= 3) planar_ccw.push_back(ring);
     // Loops that share a piece of boundary (touching bodies) are joined by
     // strips over it: Clipper does not reliably unite polygons that only touch.
     std::vector<const Ring*> rings;
@@ -101,18 +142,24 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
     const SharedBoundaryRule shared{min_hole_width_mm / 1000, 20 * min_hole_width_mm, min_hole_width_mm};
     ClipperLib::Paths strips;
     for (const Ring& strip : shared_boundary_strips(rings, shared)) strips.push_back(to_path(strip, true));
+    // Loops and strips first (all the strips counter-clockwise), then the
+    // in-plane material, so no strip or loop cancels a planar face's hole
+    // winding (or the other way round).
+    ClipperLib::Clipper first;
+    first.AddPaths(subject, ClipperLib::ptSubject, true);
+    first.AddPaths(strips, ClipperLib::ptClip, true);
+    ClipperLib::Paths bodies;
+    first.Execute(ClipperLib::ctUnion, bodies, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     ClipperLib::Clipper clipper;
-    clipper.AddPaths(subject, ClipperLib::ptSubject, true);
+    clipper.AddPaths(bodies, ClipperLib::ptSubject, true);
     clipper.AddPaths(planar, ClipperLib::ptClip, true);
-    clipper.AddPaths(strips, ClipperLib::ptClip, true);
     ClipperLib::PolyTree tree;
     clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     std::vector<Region> regions;
     collect(tree, min_hole_width_mm, regions);
     if (!planar.empty()) {
         // Planar where the union of the in-plane outlines overlaps the region.
-        ClipperLib::Paths planar_union;
-        ClipperLib::SimplifyPolygons(planar, planar_union, ClipperLib::pftNonZero);
+        const ClipperLib::Paths& planar_union = planar;
         for (Region& region : regions) {
             for (const auto& path : planar_union) {
                 if (!ClipperLib::Orientation(path) || path.empty()) continue;

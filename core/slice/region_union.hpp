@@ -23,6 +23,16 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
                                   const std::vector<Ring>& planar_outlines,
                                   double min_hole_width_mm = 0);
 
+// The same, with the outlines of whole faces lying in the plane besides:
+// each face's rings oriented (outer counter-clockwise, holes clockwise) and
+// filled on its own, so a face's hole stays a hole (a trimmed plane from STEP
+// with holes: the bottom faces of linkrods and boxed_sphere had theirs
+// filled) unless another face or a body's loop covers it.
+std::vector<Region> union_regions(const std::vector<Ring>& loops,
+                                  const std::vector<Ring>& planar_outlines,
+                                  const std::vector<std::vector<Ring>>& planar_faces,
+                                  double min_hole_width_mm);
+
 // Winding number of `ring` around p (non-zero: inside).
 int winding_number(const Ring& ring, Vec2 p);
 

@@ -83,6 +83,15 @@ bool clip_to(const ParamRect& r, Vec2 a, Vec2 b, double& t0, double& t1) {
 
 }  // namespace
 
+Vec2 trim_exit(const std::vector<TrimLoop>& trim, Vec2 inside, Vec2 outside) {
+    for (int k = 0; k < 42; ++k) {
+        const Vec2 middle = (inside + outside) / 2;
+        if (inside_trim(trim, middle)) inside = middle;
+        else outside = middle;
+    }
+    return inside;
+}
+
 std::vector<Vec2> trim_points_within(const std::vector<TrimLoop>& trim, const ParamRect& rect,
                                      double du, double dv) {
     std::vector<Vec2> points;

@@ -26,6 +26,14 @@ bool inside_trim(const std::vector<TrimLoop>& trim, Vec2 p);
 // trimmed face lying in the plane samples its part of the face's boundary
 // here: its own border may lie wholly outside the trim (a disc trimmed out
 // of a square plane) and then names no cell of the face's edge.
+// Where the straight (u, v) segment from `inside` (kept by the trim) to
+// `outside` (not kept) leaves the trim, to 1e-12 of the segment (bisection).
+// A contour of a trimmed face that runs out of its trim ends here, on the
+// face's edge, instead of at the last grid crossing inside: near a grazing
+// edge (a cylinder's cap cut a hair below its top) that one lies up to a grid
+// step / sin(angle) short, farther than the τ the chainer bridges.
+Vec2 trim_exit(const std::vector<TrimLoop>& trim, Vec2 inside, Vec2 outside);
+
 std::vector<Vec2> trim_points_within(const std::vector<TrimLoop>& trim, const ParamRect& rect,
                                      double du, double dv);
 

@@ -295,20 +295,19 @@ INSTANTIATE_TEST_SUITE_P(ExampleSolids, StepRoundTripImport,
                                                           "stepped_one_body", "two_spheres", "hollow_sphere"})),
                          trip_name);
 INSTANTIATE_TEST_SUITE_P(ExampleSolids, StepRoundTripLayers,
-                         ::testing::ValuesIn(round_trips({"sphere", "box", "stepped_one_body", "two_spheres",
-                                                          "hollow_sphere"})),
+                         ::testing::ValuesIn(round_trips({"sphere", "torus", "cone", "cylinder", "box",
+                                                          "stepped_one_body", "two_spheres", "hollow_sphere"})),
                          trip_name);
 
-// Known to fail today, kept visible rather than deleted (issue 7 stays open).
-// Fixed since they were written: samples on a trim loop's edge (a seam at
-// u = 2π, a pole at v = v_max) are kept (core/slice/trim_region), and the
-// face-sense check runs shell by shell, so a void's shell turned over as a
-// whole (the hollow sphere) is no longer "trimmed on the wrong side". Still
-// wrong: the torus's curve touches at z = 0 and z = 10 are not reported; the
-// cone's circular planar base gives no region at z = 0 and its apex no touch
-// at z = 30; the cylinder on its side loses a region at one of its heights.
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, StepRoundTripLayers,
-                         ::testing::ValuesIn(round_trips({"torus", "cone", "cylinder"})), trip_name);
+// Fixed to pass (each once known-failing): samples on a trim loop's edge (a
+// seam at u = 2π, a pole at v = v_max) are kept (core/slice/trim_region); the
+// face-sense check runs shell by shell (the hollow sphere's void); the torus's
+// curve touches at z = 0 and 10 lie inside a Bezier span, found by
+// core/slice/tangent_points; the cone's base is a disc trimmed out of a
+// square plane, whose planar region now comes from its trim loop; its apex
+// row is one point (daemon/cad_import collapse_poles), so the apex touch has
+// the right material side; the cylinder's caps meet its side at a grazing
+// angle at z = 19.9, where the contours now end on the trim (trim_exit).
 
 }  // namespace
 }  // namespace lamina

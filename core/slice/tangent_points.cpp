@@ -1,0 +1,96 @@
+// Tangent points of a piece with the plane (see tangent_points.hpp).
+#include "core/slice/tangent_points.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/slice/layer_samples.hpp"
+#include "core/slice/patch_grid.hpp"
+
+namespace lamina {
+namespace {
+
+// Golden-section search of the smallest sign·(z − z_plane) on the segment
+// from `a` to `b` in (s, t); returns the point.
+Vec2 line_extremum(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 b) {
+    constexpr double golden = 0.6180339887498949;
+    auto f = [&](double x) {
+        const Vec2 p = a + (b - a) * x;
+        return sign * (patch_point(piece, p.x, p.y).z - z_plane);
+    };
+    double lo = 0, hi = 1;
+    double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
+    double f1 = f(x1), f2 = f(x2);
+    for (int k = 0; k < 64 && hi - lo > 1e-15; ++k) {
+        if (f1 <= f2) {
+            hi = x2, x2 = x1, f2 = f1;
+            x1 = hi - golden * (hi - lo), f1 = f(x1);
+        } else {
+            lo = x1, x1 = x2, f1 = f2;
+            x2 = lo + golden * (hi - lo), f2 = f(x2);
+        }
+    }
+    return a + (b - a) * ((lo + hi) / 2);
+}
+
+Vec2 clamp01(Vec2 p) { return {std::clamp(p.x, 0.0, 1.0), std::clamp(p.y, 0.0, 1.0)}; }
+
+// From the extremum along one grid line, alternate across and along (steps
+// of one grid spacing each way) until the height reaches the plane.
+bool refine(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 b, Vec2 across,
+            Vec2& out) {
+    Vec2 p = line_extremum(piece, z_plane, sign, a, b);
+    const Vec2 along = (b - a) / 2;
+    for (int round = 0; round < 4; ++round) {
+        if (std::abs(patch_point(piece, p.x, p.y).z - z_plane) <= on_plane_epsilon_mm) {
+            out = p;
+            return true;
+        }
+        const bool cross = round % 2 == 0;
+        const Vec2 step = cross ? across : along;
+        p = line_extremum(piece, z_plane, sign, clamp01(p - step), clamp01(p + step));
+    }
+    if (std::abs(patch_point(piece, p.x, p.y).z - z_plane) > on_plane_epsilon_mm) return false;
+    out = p;
+    return true;
+}
+
+// Whether h[1] is an extremum of three same-signed heights that a parabola
+// through them puts within `reach` of the plane.
+bool worth_refining(double h0, double h1, double h2, double reach) {
+    if (h1 == 0 || (h0 > 0) != (h1 > 0) || (h2 > 0) != (h1 > 0) || h0 == 0 || h2 == 0) return false;
+    if (std::abs(h1) > std::abs(h0) || std::abs(h1) > std::abs(h2)) return false;
+    const double curvature = h0 - 2 * h1 + h2;
+    const double extremum = curvature != 0 ? h1 - (h2 - h0) * (h2 - h0) / (8 * curvature) : h1;
+    return std::abs(extremum) <= reach || std::abs(h1) <= reach;
+}
+
+}  // namespace
+
+std::vector<Vec2> tangent_points(const BezierPatch& piece, double z_plane,
+                                 const std::vector<double>& heights, int ns, int nt,
+                                 double tolerance) {
+    std::vector<Vec2> points;
+    // A grid already on the plane shows the touch (a knot line, a border):
+    // more samples along it, a rounding error either side of a cell edge,
+    // would only widen its band.
+    if (std::any_of(heights.begin(), heights.end(), [](double h) { return h == 0; })) return points;
+    const double reach = 1e-3 * tolerance;
+    auto h = [&](int i, int j) { return heights[static_cast<std::size_t>(i * nt + j)]; };
+    const double ds = 1.0 / (ns - 1), dt = 1.0 / (nt - 1);
+    auto at = [&](int i, int j) { return Vec2{i * ds, j * dt}; };
+    Vec2 found;
+    for (int i = 0; i < ns; ++i)  // rows: along t
+        for (int j = 1; j + 1 < nt; ++j)
+            if (worth_refining(h(i, j - 1), h(i, j), h(i, j + 1), reach) &&
+                refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i, j - 1), at(i, j + 1), {ds, 0}, found))
+                points.push_back(found);
+    for (int j = 0; j < nt; ++j)  // columns: along s
+        for (int i = 1; i + 1 < ns; ++i)
+            if (worth_refining(h(i - 1, j), h(i, j), h(i + 1, j), reach) &&
+                refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i - 1, j), at(i + 1, j), {0, dt}, found))
+                points.push_back(found);
+    return points;
+}
+
+}  // namespace lamina
