@@ -7,6 +7,8 @@
 // contact circles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "bench/compare/lib/comparison_run.hpp"
 
 namespace lamina::compare {
@@ -28,6 +30,20 @@ TEST(ComparisonRun, CoversEveryHeightOfBothModelsWithBothMethods) {
     // × (2 chord + 2 point tolerances).
     EXPECT_EQ(fast_run().rows.size(), 2u * 8u * 4u);
     EXPECT_EQ(fast_run().preparations.size(), 2u * 4u);
+}
+
+TEST(ComparisonRun, RecordsWhereTheTimeWentForEveryCell) {
+    // Per model: its exact sections once; per model × method × tolerance:
+    // preparing, slicing and scoring.
+    const std::vector<Cost>& costs = fast_run().costs;
+    auto entries = [&costs](const std::string& stage) {
+        return std::count_if(costs.begin(), costs.end(), [&](const Cost& c) { return c.stage == stage; });
+    };
+    EXPECT_EQ(entries("exact sections"), 2);
+    EXPECT_EQ(entries("prepare"), 2 * 4);
+    EXPECT_EQ(entries("slice"), 2 * 4);
+    EXPECT_EQ(entries("score"), 2 * 4);
+    for (const Cost& c : costs) EXPECT_GE(c.cpu_ms, 0) << c.model << " " << c.stage;
 }
 
 TEST(ComparisonRun, PointBasedRowsHaveNoTopologyErrors) {
