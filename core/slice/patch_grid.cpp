@@ -132,9 +132,13 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt) {
 Vec3 PatchGrid::at(int i, int j) const {
     const Vec4* row = &partial_[static_cast<std::size_t>(i * cols_)];
     const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
-    Vec4 h{0, 0, 0, 0};
-    for (int b = 0; b < cols_; ++b) h = h + row[b] * bt[b];
-    return h.project();
+    double x = 0, y = 0, w = 0;
+    for (int b = 0; b < cols_; ++b) {
+        x = x + row[b].x * bt[b];
+        y = y + row[b].y * bt[b];
+        w = w + row[b].w * bt[b];
+    }
+    return {x / w, y / w, heights_[static_cast<std::size_t>(i * nt_ + j)]};
 }
 
 Vec3 patch_point(const BezierPatch& patch, double s, double t) {

@@ -18,7 +18,7 @@ namespace {
 // Sample spacing as a fraction of τ: below the τ/2 the spec asks for.
 constexpr double spacing_factor = 0.45;
 // A piece is sampled directly once its grid has at most this many points a side.
-constexpr int max_piece_grid = 9;
+constexpr int max_piece_grid = 14;
 constexpr int max_split_depth = 48;
 
 double snap(double height) { return std::abs(height) <= on_plane_epsilon_mm ? 0.0 : height; }
@@ -32,21 +32,32 @@ void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt)
         w_max = std::max(w_max, p.w);
     }
     double ratio = (w_max / w_min) * (w_max / w_min);
-    // The net projected once.
-    Vec3 net[(kMaxDegree + 1) * (kMaxDegree + 1)];
+    // The net projected once, into plain doubles (an array of Vec3 would be
+    // zero-filled, all 26 x 26 of it, on every call).
+    double net[3 * (kMaxDegree + 1) * (kMaxDegree + 1)];
     const int rows = patch.rows(), cols = patch.cols();
     for (int i = 0; i < rows; ++i)
-        for (int j = 0; j < cols; ++j) net[i * cols + j] = patch.cp(i, j).project();
+        for (int j = 0; j < cols; ++j) {
+            const Vec3 p = patch.cp(i, j).project();
+            double* out = &net[3 * (i * cols + j)];
+            out[0] = p.x;
+            out[1] = p.y;
+            out[2] = p.z;
+        }
+    auto at = [&](int i, int j) {
+        const double* p = &net[3 * (i * cols + j)];
+        return Vec3{p[0], p[1], p[2]};
+    };
     double speed_s = 0, speed_t = 0;  // squared, then the bound
     for (int i = 0; i < rows; ++i)
         for (int j = 0; j < cols; ++j) {
-            const Vec3& p = net[i * cols + j];
+            const Vec3 p = at(i, j);
             if (i + 1 < rows) {
-                Vec3 d = net[(i + 1) * cols + j] - p;
+                Vec3 d = at(i + 1, j) - p;
                 speed_s = std::max(speed_s, dot(d, d));
             }
             if (j + 1 < cols) {
-                Vec3 d = net[i * cols + j + 1] - p;
+                Vec3 d = at(i, j + 1) - p;
                 speed_t = std::max(speed_t, dot(d, d));
             }
         }
