@@ -139,6 +139,40 @@ TEST(LayerSlicer, BoxTopFaceInThePlaneIsAPlanarRegion) {
     EXPECT_TRUE(above.regions.empty());
 }
 
+TEST(LayerSlicer, ATrimmedPlaneInThePlaneGivesItsTrimmedPlanarRegionWithItsHoles) {
+    // The box's top face alone, trimmed to an annulus in its (u, v) domain (as STEP
+    // gives planes: a square surface, the face's edges as trim loops): the
+    // square's border lies wholly outside the trim. Its disc of radius 0.3 of
+    // the domain is an ellipse with semi-axes 12 and 9 mm on the 40 × 30 mm
+    // top, its hole of radius 0.1 one of 4 and 3 mm.
+    Body box = make_box({-20, -15, 0}, {20, 15, 20});
+    Face* top = nullptr;
+    for (Face& face : box.faces) {
+        bool flat = true;
+        for (const WeightedPoint& p : face.surface.control_points) flat = flat && p.point.z == 20;
+        if (flat) top = &face;
+    }
+    ASSERT_NE(top, nullptr);
+    const NurbsSurface& s = top->surface;
+    auto loop = [&](double radius, bool counter_clockwise) {
+        TrimLoop l;
+        for (int k = 0; k < 400; ++k) {
+            const double a = 2 * std::numbers::pi * k / 400 * (counter_clockwise ? 1 : -1);
+            l.push_back({s.u_min() + (s.u_max() - s.u_min()) * (0.5 + radius * std::cos(a)),
+                         s.v_min() + (s.v_max() - s.v_min()) * (0.5 + radius * std::sin(a))});
+        }
+        return l;
+    };
+    top->trim = {loop(0.3, true), loop(0.1, false)};
+    const Body face_alone{"annulus", {*top}};  // no walls: only the face in the plane
+    const Layer layer = slice(model_of({face_alone}), 20, 0.02).layer;
+    ASSERT_EQ(layer.regions.size(), 1u);
+    EXPECT_TRUE(layer.regions[0].planar);
+    EXPECT_NEAR(std::abs(ring_area(layer.regions[0].outer)), std::numbers::pi * 12 * 9, 0.02 * 2 * std::numbers::pi * 12);
+    ASSERT_EQ(layer.regions[0].holes.size(), 1u);
+    EXPECT_NEAR(std::abs(ring_area(layer.regions[0].holes[0])), std::numbers::pi * 4 * 3, 0.02 * 2 * std::numbers::pi * 4);
+}
+
 TEST(LayerSlicer, HollowSphereGivesARegionWithAHole) {
     Layer layer = slice(model_of({make_hollow_sphere({0, 0, 20}, 20, 15)}), 20, 0.02).layer;
     ASSERT_EQ(layer.regions.size(), 1u);

@@ -82,5 +82,35 @@ TEST(Separation, ComponentsRememberCrossingsAndInPlaneSamples) {
     EXPECT_FALSE(components[1].has_crossing);
 }
 
+TEST(Separation, StrongCellsWithNoWeakNeighbourAndSamplesBelowOnlyAreATouch) {
+    // A cone's apex at a grid corner: its samples on the plane (height 0)
+    // fall into all four cells, with the tip's samples below: four STRONG
+    // cells and no weak one around, yet nothing above the plane.
+    CellGrid grid;
+    grid.reset(1);
+    for (int ix : {-1, 0})
+        for (int iy : {-1, 0}) {
+            grid.add_sample({ix + 0.5, iy + 0.5}, 0.0, 1, 0, false);
+            grid.add_sample({ix + 0.6, iy + 0.6}, -0.3, 1, 1, false);
+        }
+    grid.classify_voxels();
+    auto components = separate_components(grid);
+    ASSERT_EQ(components.size(), 1u);
+    EXPECT_EQ(components[0].kind, ContactKind::touch_below);
+}
+
+TEST(Separation, StrongCellsWithSamplesOnBothSidesAndNoWeakNeighbourArePerpendicular) {
+    CellGrid grid;
+    grid.reset(1);
+    for (int ix : {0, 1}) {
+        grid.add_sample({ix + 0.5, 0.5}, 0.2, 1, 0, false);
+        grid.add_sample({ix + 0.5, 0.5}, -0.2, 1, 1, false);
+    }
+    grid.classify_voxels();
+    auto components = separate_components(grid);
+    ASSERT_EQ(components.size(), 1u);
+    EXPECT_EQ(components[0].kind, ContactKind::perpendicular);
+}
+
 }  // namespace
 }  // namespace lamina

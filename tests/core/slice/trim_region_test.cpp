@@ -45,5 +45,25 @@ TEST(TrimRegion, PointsOnAHolesEdgeAreOnTheMaterialsBoundaryAndKept) {
     EXPECT_FALSE(inside_trim(trim, {0.59, 0.5})) << "inside the hole";
 }
 
+TEST(TrimRegion, TrimExitIsWhereASegmentLeavesTheTrim) {
+    const Vec2 exit = trim_exit({kSquare, kHole}, {0.2, 0.5}, {0.5, 0.5});
+    EXPECT_NEAR(exit.x, 0.4, 1e-9) << "the hole's edge";
+    EXPECT_NEAR(exit.y, 0.5, 1e-15);
+    EXPECT_NEAR(trim_exit({kSquare}, {0.5, 0.5}, {0.5, 1.7}).y, 1.0, 1e-9) << "the outer loop's edge";
+}
+
+TEST(TrimRegion, TrimPointsWithinARectangleFollowTheLoopsThere) {
+    // The hole's left edge u = 0.4 runs through [0.3, 0.45] x [0.45, 0.55].
+    const ParamRect rect{0.3, 0.45, 0.45, 0.55};
+    const auto points = trim_points_within({kSquare, kHole}, rect, 0.01, 0.01);
+    ASSERT_GE(points.size(), 11u) << "0.1 long at steps of at most 0.01";
+    for (Vec2 p : points) {
+        EXPECT_NEAR(p.x, 0.4, 1e-12);
+        EXPECT_GE(p.y, 0.45);
+        EXPECT_LE(p.y, 0.55);
+    }
+    EXPECT_TRUE(trim_points_within({kSquare, kHole}, ParamRect{0.1, 0.2, 0.1, 0.2}, 0.01, 0.01).empty());
+}
+
 }  // namespace
 }  // namespace lamina
