@@ -9,6 +9,10 @@ namespace lamina {
 
 void LinkChannel::open(link::PrinterLink& printer_link) {
     link_ = &printer_link;
+    // With the debug log on, every line each way is logged ("wire" component).
+    if (log_level() == LogLevel::debug) {
+        printer_link.set_traffic_trace([](const std::string& line) { log_debug("wire", line); });
+    }
     buffer_.clear();
     acknowledged_ = 0;
     finished_ = false;

@@ -121,6 +121,8 @@ void DeliveryEngine::reset_link() {
     implausible_request_.reset();
     implausible_repeats_ = 0;
     error_last_line_.reset();
+    in_doubt_ = false;
+    ack_latency_.reset();
 }
 
 // ---- sending --------------------------------------------------------------
@@ -169,7 +171,7 @@ void DeliveryEngine::pump(TimePoint now) {
 void DeliveryEngine::send_framed(long long n, const std::string& framed, bool replay, TimePoint now) {
     if (n == 0 && renumbered_from_) garbled_since_renumber_ = false;  // its next ok will tell
     events_.write(framed + "\n");
-    window_.on_sent(n, framed.size() + 1);
+    window_.on_sent(n, framed.size() + 1, now);
     if (window_.lines_in_flight() == 1) restart_deadline(now);
     if (events_.line_sent) events_.line_sent(n, replay);
 }
@@ -233,6 +235,7 @@ void DeliveryEngine::finish_if_drained(TimePoint now) {
 void DeliveryEngine::acknowledged(long long n, TimePoint now) {
     last_acknowledged_n_ = n;
     failed_probes_ = 0;
+    in_doubt_ = false;
     if (replayed_n_ && n >= *replayed_n_) {  // the replay got through: stale requests are over
         replayed_n_.reset();
         coalesce_budget_ = 0;
@@ -254,10 +257,26 @@ void DeliveryEngine::acknowledged(long long n, TimePoint now) {
     }
 }
 
+// A resend request for n says every line below n got through, also those an
+// earlier request took out of flight that were not sent again yet (the
+// printer had them from the first time): job lines among them not counted
+// yet are counted now, or the job would wait for them forever.
+void DeliveryEngine::count_job_lines_below(long long n) {
+    if (history_.size() == 0) return;
+    for (long long k = std::max(counted_through_ + 1, history_.oldest()); k < n; ++k) {
+        if (!history_.contains(k) || history_.tag(k) != job) continue;
+        counted_through_ = k;
+        ++job_acknowledged_;
+        if (events_.acknowledged) events_.acknowledged(k, job_acknowledged_);
+    }
+}
+
 void DeliveryEngine::acknowledge_oldest(TimePoint now) {
+    if (!window_.in_flight().empty()) measure_latency(window_.in_flight().front().sent_at, now);
     const auto n = window_.acknowledge_oldest();
     if (!n) {
         credit_uncertain_ = true;
+        become_doubtful(now);
         if (events_.log) events_.log("extra ok ignored (nothing in flight)");
         return;
     }
@@ -279,9 +298,30 @@ void DeliveryEngine::restart_deadline(TimePoint now) {
         quiet_probe_at_.reset();
         return;
     }
-    quiet_probe_at_ = now + options_.quiet_probe_after;
+    quiet_probe_at_ = now + quiet_time();
     quiet_probes_ = 0;
     deadline_ = now + deadline_for(body_of(window_.in_flight().front().n), options_.deadlines).budget;
+}
+
+// Something made the credit count doubtful: if the printer stays quiet, it
+// is probed after the short quiet time, not the long one.
+void DeliveryEngine::become_doubtful(TimePoint now) {
+    in_doubt_ = true;
+    if (window_.lines_in_flight() == 0) return;
+    const TimePoint at = now + quiet_time();
+    if (!quiet_probe_at_ || at < *quiet_probe_at_) quiet_probe_at_ = at;
+}
+
+Duration DeliveryEngine::quiet_time() const {
+    if (!in_doubt_) return options_.quiet_probe_after;
+    Duration quiet = options_.doubtful_quiet_probe_after;
+    if (ack_latency_) quiet = std::max(quiet, 4 * *ack_latency_);
+    return std::min(quiet, options_.quiet_probe_after);
+}
+
+void DeliveryEngine::measure_latency(TimePoint sent_at, TimePoint now) {
+    const Duration sample = now - sent_at;
+    ack_latency_ = ack_latency_ ? *ack_latency_ + (sample - *ack_latency_) / 8 : sample;
 }
 
 std::string DeliveryEngine::body_of(long long n) const {
@@ -326,11 +366,14 @@ void DeliveryEngine::on_line(std::string_view line, TimePoint now) {
     error_last_line_.reset();
     std::visit(Overloaded{
                    [&](const OkReply& ok) { handle_ok(ok, now); },
-                   [&](const ResendReply& r) { handle_resend(r.line, now); },
+                   [&](const ResendReply& r) {
+                       handle_resend(r.line, now, after == AfterError::error_line ? error_last_line : std::nullopt);
+                   },
                    [&](const CommErrorReply& error) {
                        last_error_was_line_number_ =
                            error.message.find("Line Number is not") != std::string::npos;
                        error_last_line_ = error.last_line;
+                       if (active()) become_doubtful(now);  // its resend request may be lost
                    },
                    [&](const BusyReply&) {
                        failed_probes_ = 0;
@@ -412,6 +455,7 @@ void DeliveryEngine::handle_ok(const OkReply& ok, TimePoint now) {
         // A probe is answered with `ok T:…`; a bare ok now is a late one for
         // a line already credited.
         credit_uncertain_ = true;
+        become_doubtful(now);
         if (events_.log) events_.log("late ok ignored (a probe is next)");
         return;
     }
@@ -437,7 +481,7 @@ bool DeliveryEngine::take_resend_ok(TimePoint now) {
     return true;
 }
 
-void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
+void DeliveryEngine::handle_resend(long long requested, TimePoint now, std::optional<long long> error_last_line) {
     const bool back_to_back = last_reply_was_resend_ && replayed_n_ == requested;
     const bool after_line_number_error = last_error_was_line_number_;
     credit_uncertain_ = true;
@@ -454,7 +498,21 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     // number), replaying from the M110 is right and cannot run a job line twice.
     const bool renumbering_unproven = renumbered_from_ && history_.contains(0);
     if (renumbering_unproven) n = 0;
-    if (!renumbering_unproven && !plausible_request(n, requested)) return;
+    if (!renumbering_unproven && !plausible_request(n, requested)) {
+        // Marlin's Resend is always its Last Line + 1: a request garbled out
+        // of the range is read from the error line before it, if that is in.
+        if (!error_last_line || !in_plausible_range(*error_last_line + 1)) {
+            become_doubtful(now);
+            return;
+        }
+        n = *error_last_line + 1;
+        implausible_request_.reset();
+        implausible_repeats_ = 0;
+        if (events_.log) {
+            events_.log("resend request for " + std::to_string(requested) + " read as " + std::to_string(n) +
+                        " (the error's Last Line + 1)");
+        }
+    }
     if (!replayable(n)) {
         const std::string held = history_.size() == 0 ? std::string("nothing")
                                                       : std::to_string(history_.oldest()) + ".." +
@@ -466,9 +524,13 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     // The same request again: repeated back to back (Repetier style, one ok
     // for all), or caused by a line that was already on its way behind the
     // bad one (one ok each). A checksum error after the replay is genuine.
-    if (replayed_n_ == n && back_to_back) return;
+    if (replayed_n_ == n && back_to_back) {
+        become_doubtful(now);
+        return;
+    }
     if (replayed_n_ == n && coalesce_budget_ > 0 && after_line_number_error) {
         --coalesce_budget_;
+        become_doubtful(now);
         return;
     }
     same_n_replays_ = (replayed_n_ == n) ? same_n_replays_ + 1 : 1;
@@ -477,11 +539,12 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
         return;
     }
     // Everything below n got through; everything from n on is sent again.
-    if (n - 1 < last_acknowledged_n_) last_acknowledged_n_ = n - 1;  // an ok was credited wrongly
     coalesce_budget_ = 0;
     while (!window_.in_flight().empty() && window_.in_flight().front().n < n) {
         acknowledged(*window_.acknowledge_oldest(), now);
     }
+    count_job_lines_below(n);
+    last_acknowledged_n_ = n - 1;  // lower if an ok was credited wrongly
     coalesce_budget_ = window_.forget_from(n) - 1;  // lines after n already on their way
     coalesce_budget_ = std::max(coalesce_budget_, 0);
     window_.fall_back();
@@ -490,6 +553,7 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
     if (events_.resend) events_.resend(n);
     if (n <= highest_sent_) replay_cursor_ = n;
     if (ok_after_resend_ == OkAfterResend::detect) resend_ok_wait_until_ = now + options_.ok_after_resend_wait;
+    in_doubt_ = true;  // until the replay is acknowledged
     restart_deadline(now);
 }
 
@@ -503,10 +567,18 @@ void DeliveryEngine::handle_resend(long long requested, TimePoint now) {
 // the same number comes three times in a row (noise does not repeat itself),
 // and only then does it fail the stream as outside the history. An error
 // line that seems to agree is no evidence: noise can hit both the same way.
-bool DeliveryEngine::plausible_request(long long n, long long requested) {
+bool DeliveryEngine::in_plausible_range(long long n) const {
+    return n >= lowest_plausible_request() && n <= highest_sent_ + 1;
+}
+
+long long DeliveryEngine::lowest_plausible_request() const {
     const long long slack = window_.limits().max_lines + kQuietProbes + 2;
-    const long long lowest = std::max(1LL, last_acknowledged_n_ + 1 - slack);
-    if (n >= lowest && n <= highest_sent_ + 1) {
+    return std::max(1LL, last_acknowledged_n_ + 1 - slack);
+}
+
+bool DeliveryEngine::plausible_request(long long n, long long requested) {
+    const long long lowest = lowest_plausible_request();
+    if (in_plausible_range(n)) {
         implausible_request_.reset();
         implausible_repeats_ = 0;
         return true;
@@ -537,6 +609,7 @@ void DeliveryEngine::on_garbled(std::string_view line, TimePoint now) {
     if (!active() || window_.lines_in_flight() == 0) return;
     if (line.starts_with("echo:") || line.starts_with("//")) return;  // chatter, not a reply
     credit_uncertain_ = true;
+    become_doubtful(now);
     if (renumbered_from_) garbled_since_renumber_ = true;
     // Only what may have been an `ok…` (one of its first two letters
     // flipped) or a short resend request is worth a probe; a garbled
@@ -573,7 +646,7 @@ void DeliveryEngine::on_tick(TimePoint now) {
         if (quiet_probes_ < kQuietProbes) {
             ++quiet_probes_;
             send_probe(now, false, "no acknowledgement for a while");
-            quiet_probe_at_ = now + options_.quiet_probe_after * (1 << quiet_probes_);
+            quiet_probe_at_ = now + quiet_time() * (1 << quiet_probes_);
         }
     }
     if (deadline_ && now >= *deadline_) {

@@ -60,6 +60,12 @@ struct EngineOptions {
     // is merely busy. Such quiet probes are not counted as failed probes;
     // the per-command deadline still decides when the printer is unresponsive.
     Duration quiet_probe_after = std::chrono::milliseconds(1000);
+    // The quiet time when the credit count is in doubt (a resend request was
+    // ignored or coalesced away, a reply was garbled, an ok came for nothing):
+    // then silence most likely means a lost request, not a busy printer. It
+    // is at least this, at least four times the smoothed acknowledgement
+    // latency (a loaded host answers late), and at most quiet_probe_after.
+    Duration doubtful_quiet_probe_after = std::chrono::milliseconds(150);
     std::size_t history_lines = 0;     // 0: SendHistory::capacity_for_window
 };
 
@@ -136,13 +142,19 @@ private:
     void acknowledge_oldest(TimePoint now);
     void acknowledge_through(long long n, TimePoint now);
     void acknowledged(long long n, TimePoint now);
+    void count_job_lines_below(long long n);
     void restart_deadline(TimePoint now);
     bool plausible_request(long long n, long long requested);
     bool replayable(long long n) const;
     void finish_if_drained(TimePoint now);
 
     void handle_ok(const OkReply& ok, TimePoint now);
-    void handle_resend(long long n, TimePoint now);
+    void handle_resend(long long n, TimePoint now, std::optional<long long> error_last_line = std::nullopt);
+    bool in_plausible_range(long long n) const;
+    long long lowest_plausible_request() const;
+    void become_doubtful(TimePoint now);
+    Duration quiet_time() const;
+    void measure_latency(TimePoint sent_at, TimePoint now);
     void handle_temperatures(const Temperatures& temperatures, TimePoint now);
     bool take_resend_ok(TimePoint now);
     std::optional<long long> newest_in_flight_m105() const;
@@ -211,6 +223,11 @@ private:
     std::optional<TimePoint> deadline_;
     std::optional<TimePoint> quiet_probe_at_;
     int quiet_probes_ = 0;  // since the last acknowledgement
+    // Since the last acknowledgement something left the credit count in
+    // doubt: the quiet probe comes after doubtful_quiet_probe_after.
+    bool in_doubt_ = false;
+    // Smoothed time from sending a line to its ok (1/8 of each new sample).
+    std::optional<Duration> ack_latency_;
     int failed_probes_ = 0;
 };
 

@@ -22,8 +22,8 @@ bool FlowWindow::may_send(std::size_t bytes) const {
     return lines_in_flight() < effective_lines() && bytes_in_flight_ + bytes <= limits_.max_bytes;
 }
 
-void FlowWindow::on_sent(long long n, std::size_t bytes) {
-    in_flight_.push_back({n, bytes});
+void FlowWindow::on_sent(long long n, std::size_t bytes, std::chrono::steady_clock::time_point sent_at) {
+    in_flight_.push_back({n, bytes, sent_at});
     bytes_in_flight_ += bytes;
 }
 

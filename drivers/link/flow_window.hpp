@@ -7,6 +7,7 @@
 // Pure; the link's thread runs it.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <deque>
 #include <optional>
@@ -28,6 +29,7 @@ struct FlowLimits {
 struct InFlightLine {
     long long n = 0;
     std::size_t bytes = 0;
+    std::chrono::steady_clock::time_point sent_at{};
 };
 
 class FlowWindow {
@@ -37,7 +39,7 @@ public:
     // Whether a line of `bytes` (framed + newline) may be sent now. An empty
     // window always accepts one line, however long.
     bool may_send(std::size_t bytes) const;
-    void on_sent(long long n, std::size_t bytes);
+    void on_sent(long long n, std::size_t bytes, std::chrono::steady_clock::time_point sent_at = {});
     // Acknowledges the oldest line in flight; returns its number, or nullopt
     // for an extra `ok` (nothing in flight: credit stays at the window).
     std::optional<long long> acknowledge_oldest();

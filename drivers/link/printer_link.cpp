@@ -33,9 +33,11 @@ PrinterLink::~PrinterLink() {
 EngineEvents PrinterLink::engine_events() {
     EngineEvents e;
     e.write = [this](std::string bytes) {
+        if (callbacks_.traffic) trace_written(bytes);
         if (transport_ && transport_->is_open()) transport_->write(std::move(bytes));
     };
     e.write_urgent = [this](std::string bytes) {
+        if (callbacks_.traffic) trace_written(bytes);
         if (transport_ && transport_->is_open()) transport_->write_urgent(std::move(bytes));
     };
     e.line_sent = [this](long long n, bool replay) {
@@ -68,6 +70,16 @@ EngineEvents PrinterLink::engine_events() {
     };
     e.log = [this](const std::string& message) { log(message); };
     return e;
+}
+
+void PrinterLink::trace_written(std::string_view bytes) {
+    const std::string in_flight = " (" + std::to_string(engine_.lines_in_flight()) + " in flight)";
+    while (!bytes.empty()) {
+        const std::size_t end = bytes.find('\n');
+        callbacks_.traffic("-> " + std::string(bytes.substr(0, end)) + in_flight);
+        if (end == std::string_view::npos) break;
+        bytes.remove_prefix(end + 1);
+    }
 }
 
 void PrinterLink::log(const std::string& message) {
@@ -186,6 +198,7 @@ void PrinterLink::on_bytes(std::string_view bytes) {
 }
 
 void PrinterLink::on_line(std::string_view line) {
+    if (callbacks_.traffic) callbacks_.traffic("<- " + std::string(line));
     if (callbacks_.reply_line) callbacks_.reply_line(std::string(line));
     if (activity_ == Activity::script) script_replies_.emplace_back(line);
     const Reply reply = parse_reply(line);

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <asio/io_context.hpp>
@@ -55,6 +56,10 @@ struct LinkCallbacks {
     std::function<void(const StreamFailure&)> failed;
     std::function<void(const std::string& line)> reply_line;  // every line the printer sent
     std::function<void(const std::string& message)> log;
+    // Link traffic, one call per line each way: "-> N12 G1 X1*34 (2 in flight)"
+    // for a line written (with how many were in flight before it), "<- ok" for
+    // a line read. Unset (the default), tracing costs one test per line.
+    std::function<void(const std::string& line)> traffic;
     // Reconnecting: attempt number, the wait before it, and why (the port
     // vanished, or why the previous attempt failed); then success.
     std::function<void(int attempt, std::chrono::milliseconds delay, const std::string& why)> reconnect_scheduled;
@@ -98,6 +103,10 @@ public:
     // One-off commands (already validated bodies) between or instead of jobs.
     void send_script(std::vector<std::string> lines, ScriptDone done);
     void disconnect();
+    // Replaces LinkCallbacks::traffic (a debug log switched on later).
+    void set_traffic_trace(std::function<void(const std::string& line)> trace) {
+        callbacks_.traffic = std::move(trace);
+    }
 
     ConnectionState connection_state() const { return connection_; }
     StreamState stream_state() const { return engine_.state(); }
@@ -124,6 +133,7 @@ private:
     void run_script(std::vector<std::string> lines, Activity activity, StreamDone done);
     void reschedule();
     void log(const std::string& message);
+    void trace_written(std::string_view bytes);
 
     asio::io_context& io_;
     LinkOptions options_;
