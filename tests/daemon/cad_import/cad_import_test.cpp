@@ -11,7 +11,11 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
 #include <IGESControl_Reader.hxx>
+#include <IGESData_GlobalSection.hxx>
+#include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
@@ -149,6 +153,39 @@ TEST(CadImport, IgesSurfaceModelsAreSewnIntoBodies) {
             }
         }
     }
+}
+
+// occt_hammer.iges comes in 38,907 mm tall. Not a unit bug: its global
+// section declares millimetres (unit flag 2, "MM", model scale 1) and its
+// coordinates run to ~3.9e4 of them (the declared maximum coordinate is
+// 1000); OpenCASCADE, converting to its default unit (XSTEP.cascade.unit =
+// mm), reads the same size, and so does Lamina.
+TEST(CadImport, IgesHammerKeepsTheMillimetreSizeItsGlobalSectionDeclares) {
+    const std::string path = kShared + "occt_hammer.iges";
+    IGESControl_Reader reader;
+    ASSERT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
+    const IGESData_GlobalSection& global = reader.IGESModel()->GlobalSection();
+    EXPECT_EQ(global.UnitFlag(), 2) << "millimetres";
+    EXPECT_DOUBLE_EQ(global.Scale(), 1.0);
+    EXPECT_DOUBLE_EQ(global.UnitValue(), 1.0) << "one file unit is one millimetre";
+    reader.TransferRoots();
+    Bnd_Box occt_box;
+    BRepBndLib::Add(reader.OneShape(), occt_box);
+    double x0, y0, z0, x1, y1, z1;
+    occt_box.Get(x0, y0, z0, x1, y1, z1);
+    const CadImport imported = import_cad_file(path);
+    double lo = 1e300, hi = -1e300;
+    for (const Body& body : imported.model.bodies)
+        for (const Face& face : body.faces)
+            for (int i = 0; i <= 8; ++i)
+                for (int j = 0; j <= 8; ++j) {
+                    const NurbsSurface& s = face.surface;
+                    const double z = evaluate_point(s, s.u_min() + (s.u_max() - s.u_min()) * i / 8,
+                                                    s.v_min() + (s.v_max() - s.v_min()) * j / 8).z;
+                    lo = std::min(lo, z), hi = std::max(hi, z);
+                }
+    EXPECT_GT(z1 - z0, 3.8e4) << "OpenCASCADE's own height, mm";
+    EXPECT_NEAR(hi - lo, z1 - z0, 0.02 * (z1 - z0)) << "Lamina's height matches OpenCASCADE's";
 }
 
 TEST(CadImport, AnalyticSolidsWrittenByOpenCascadeComeBackWithTheirExactVolume) {
