@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/nurbs/knot_vector.hpp"
+
 namespace lamina {
 
 void bernstein(int degree, double x, double* out) {
@@ -30,7 +32,7 @@ void bernstein_derivative(int degree, double x, double* out) {
         out[0] = 0;
         return;
     }
-    double lower[16];
+    double lower[kMaxDegree + 1];
     bernstein(degree - 1, x, lower);
     for (int i = 0; i <= degree; ++i) {
         double left = i > 0 ? lower[i - 1] : 0;
@@ -44,7 +46,7 @@ constexpr int max_root_iterations = 60;
 
 // Value and derivative of the Bernstein polynomial c[0..degree] at x (de Casteljau).
 void bernstein_value(const double* c, int degree, double x, double& value, double& slope) {
-    double work[16];
+    double work[kMaxDegree + 1];
     for (int k = 0; k <= degree; ++k) work[k] = c[k];
     if (degree == 0) {
         value = work[0];
@@ -142,9 +144,23 @@ Vec3 PatchGrid::at(int i, int j) const {
 }
 
 Vec3 patch_point(const BezierPatch& patch, double s, double t) {
-    double bs[16], bt[16];
+    double bs[kMaxDegree + 1], bt[kMaxDegree + 1];
     bernstein(patch.degree_u, s, bs);
+    if (t == 0 || t == 1) {
+        // On a border t = 0 or 1 the t-basis is (1, 0 … 0) or (0 … 0, 1)
+        // exactly: the point of that border curve, with the same sums.
+        const int b = t == 0 ? 0 : patch.cols() - 1;
+        Vec4 h{0, 0, 0, 0};
+        for (int a = 0; a < patch.rows(); ++a) h = h + patch.cp(a, b) * bs[a];
+        return h.project();
+    }
     bernstein(patch.degree_v, t, bt);
+    if (s == 0 || s == 1) {  // likewise on a border s = 0 or 1
+        const int a = s == 0 ? 0 : patch.rows() - 1;
+        Vec4 h{0, 0, 0, 0};
+        for (int b = 0; b < patch.cols(); ++b) h = h + patch.cp(a, b) * bt[b];
+        return h.project();
+    }
     Vec4 h{0, 0, 0, 0};
     for (int a = 0; a < patch.rows(); ++a) {
         Vec4 row{0, 0, 0, 0};
@@ -155,9 +171,43 @@ Vec3 patch_point(const BezierPatch& patch, double s, double t) {
 }
 
 
+double patch_z(const BezierPatch& patch, double s, double t) {
+    double bs[kMaxDegree + 1], bt[kMaxDegree + 1];
+    bernstein(patch.degree_u, s, bs);
+    bernstein(patch.degree_v, t, bt);
+    // patch_point's sums, z and w components only.
+    double z = 0, w = 0;
+    if (t == 0 || t == 1) {
+        const int b = t == 0 ? 0 : patch.cols() - 1;
+        for (int a = 0; a < patch.rows(); ++a) {
+            z = z + patch.cp(a, b).z * bs[a];
+            w = w + patch.cp(a, b).w * bs[a];
+        }
+        return z / w;
+    }
+    if (s == 0 || s == 1) {
+        const int a = s == 0 ? 0 : patch.rows() - 1;
+        for (int b = 0; b < patch.cols(); ++b) {
+            z = z + patch.cp(a, b).z * bt[b];
+            w = w + patch.cp(a, b).w * bt[b];
+        }
+        return z / w;
+    }
+    for (int a = 0; a < patch.rows(); ++a) {
+        double row_z = 0, row_w = 0;
+        for (int b = 0; b < patch.cols(); ++b) {
+            row_z = row_z + patch.cp(a, b).z * bt[b];
+            row_w = row_w + patch.cp(a, b).w * bt[b];
+        }
+        z = z + row_z * bs[a];
+        w = w + row_w * bs[a];
+    }
+    return z / w;
+}
+
 void patch_point_and_normal(const BezierPatch& patch, double s, double t, Vec3& point,
                             Vec3& normal) {
-    double bs[16], bt[16], ds[16], dt[16];
+    double bs[kMaxDegree + 1], bt[kMaxDegree + 1], ds[kMaxDegree + 1], dt[kMaxDegree + 1];
     bernstein(patch.degree_u, s, bs);
     bernstein(patch.degree_v, t, bt);
     bernstein_derivative(patch.degree_u, s, ds);
@@ -200,14 +250,14 @@ void PatchGrid::edge_crossing(int i, int j, bool along_t, double z_plane, double
     const int degree = along_t ? patch_->degree_v : patch_->degree_u;
     const int steps = along_t ? nt_ - 1 : ns_ - 1;
     const int k0 = along_t ? j : i;
-    double g[16], w[16];
+    double g[kMaxDegree + 1], w[kMaxDegree + 1];
     for (int k = 0; k <= degree; ++k) {
         g[k] = curve[k].z - z_plane * curve[k].w;
         w[k] = curve[k].w;
     }
     const double x0 = static_cast<double>(k0) / steps, x1 = static_cast<double>(k0 + 1) / steps;
     const double x = bracketed_root(g, w, degree, z_plane, x0, h0, x1, h1);
-    double basis[16];
+    double basis[kMaxDegree + 1];
     bernstein(degree, x, basis);
     Vec4 h{0, 0, 0, 0};
     for (int k = 0; k <= degree; ++k) h = h + curve[k] * basis[k];

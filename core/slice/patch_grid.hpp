@@ -46,11 +46,14 @@ private:
     std::vector<char> has_column_;
 };
 
-// Bernstein polynomials of degree n at x (n <= 15), into out[0..n].
+// Bernstein polynomials of degree n at x (n <= kMaxDegree), into out[0..n].
 void bernstein(int degree, double x, double* out);
 
 // Point at local (s, t): cheaper than the general evaluator for the root finder.
 Vec3 patch_point(const BezierPatch& patch, double s, double t);
+
+// Its z alone (the same value, half the work): for searches along the height.
+double patch_z(const BezierPatch& patch, double s, double t);
 
 // Point and the un-normalised normal Ss × St at local (s, t).
 void patch_point_and_normal(const BezierPatch& patch, double s, double t, Vec3& point,

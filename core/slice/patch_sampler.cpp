@@ -281,8 +281,8 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
                 }
                 link(found[0], found[1]);
             } else if (present == 4) {
-                double centre = patch_point(piece, (s_of(i) + s_of(i + 1)) / 2,
-                                            (t_of(j) + t_of(j + 1)) / 2).z - z_;
+                double centre = patch_z(piece, (s_of(i) + s_of(i + 1)) / 2,
+                                            (t_of(j) + t_of(j + 1)) / 2) - z_;
                 if ((snap(centre) >= 0) == (h(i, j) >= 0)) {
                     link(bottom, right);
                     link(left, top);

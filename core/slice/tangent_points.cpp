@@ -16,7 +16,7 @@ Vec2 line_extremum(const BezierPatch& piece, double z_plane, double sign, Vec2 a
     constexpr double golden = 0.6180339887498949;
     auto f = [&](double x) {
         const Vec2 p = a + (b - a) * x;
-        return sign * (patch_point(piece, p.x, p.y).z - z_plane);
+        return sign * (patch_z(piece, p.x, p.y) - z_plane);
     };
     double lo = 0, hi = 1;
     double x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
@@ -42,7 +42,7 @@ bool refine(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 
     Vec2 p = line_extremum(piece, z_plane, sign, a, b);
     const Vec2 along = (b - a) / 2;
     for (int round = 0; round < 4; ++round) {
-        if (std::abs(patch_point(piece, p.x, p.y).z - z_plane) <= on_plane_epsilon_mm) {
+        if (std::abs(patch_z(piece, p.x, p.y) - z_plane) <= on_plane_epsilon_mm) {
             out = p;
             return true;
         }
@@ -50,7 +50,7 @@ bool refine(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 
         const Vec2 step = cross ? across : along;
         p = line_extremum(piece, z_plane, sign, clamp01(p - step), clamp01(p + step));
     }
-    if (std::abs(patch_point(piece, p.x, p.y).z - z_plane) > on_plane_epsilon_mm) return false;
+    if (std::abs(patch_z(piece, p.x, p.y) - z_plane) > on_plane_epsilon_mm) return false;
     out = p;
     return true;
 }
