@@ -72,11 +72,16 @@ EngineEvents PrinterLink::engine_events() {
     return e;
 }
 
+void PrinterLink::trace(const std::string& arrow, std::string_view line, const std::string& note) {
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now() - created_at_).count();
+    callbacks_.traffic(std::to_string(ms) + " ms " + arrow + " " + std::string(line) + note);
+}
+
 void PrinterLink::trace_written(std::string_view bytes) {
     const std::string in_flight = " (" + std::to_string(engine_.lines_in_flight()) + " in flight)";
     while (!bytes.empty()) {
         const std::size_t end = bytes.find('\n');
-        callbacks_.traffic("-> " + std::string(bytes.substr(0, end)) + in_flight);
+        trace("->", bytes.substr(0, end), in_flight);
         if (end == std::string_view::npos) break;
         bytes.remove_prefix(end + 1);
     }
@@ -198,7 +203,7 @@ void PrinterLink::on_bytes(std::string_view bytes) {
 }
 
 void PrinterLink::on_line(std::string_view line) {
-    if (callbacks_.traffic) callbacks_.traffic("<- " + std::string(line));
+    if (callbacks_.traffic) trace("<-", line, "");
     if (callbacks_.reply_line) callbacks_.reply_line(std::string(line));
     if (activity_ == Activity::script) script_replies_.emplace_back(line);
     const Reply reply = parse_reply(line);

@@ -56,9 +56,10 @@ struct LinkCallbacks {
     std::function<void(const StreamFailure&)> failed;
     std::function<void(const std::string& line)> reply_line;  // every line the printer sent
     std::function<void(const std::string& message)> log;
-    // Link traffic, one call per line each way: "-> N12 G1 X1*34 (2 in flight)"
-    // for a line written (with how many were in flight before it), "<- ok" for
-    // a line read. Unset (the default), tracing costs one test per line.
+    // Link traffic, one call per line each way, with the milliseconds since
+    // the link was made: "1234 ms -> N12 G1 X1*34 (2 in flight)" for a line
+    // written (with how many were in flight before it), "1240 ms <- ok" for a
+    // line read. Unset (the default), tracing costs one test per line.
     std::function<void(const std::string& line)> traffic;
     // Reconnecting: attempt number, the wait before it, and why (the port
     // vanished, or why the previous attempt failed); then success.
@@ -134,6 +135,7 @@ private:
     void reschedule();
     void log(const std::string& message);
     void trace_written(std::string_view bytes);
+    void trace(const std::string& arrow, std::string_view line, const std::string& note);
 
     asio::io_context& io_;
     LinkOptions options_;
@@ -160,6 +162,7 @@ private:
     int handshake_step_ = 0;
     int handshake_attempts_ = 0;
     bool waiting_for_start_ = false;
+    std::chrono::steady_clock::time_point created_at_ = std::chrono::steady_clock::now();
     // Cleared on destruction so callbacks posted earlier do nothing.
     std::shared_ptr<bool> alive_ = std::make_shared<bool>(true);
 };
