@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/box.hpp"
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/patch_index.hpp"
 #include "daemon/cad_import/cad_import.hpp"
@@ -82,6 +83,14 @@ std::vector<Loop> occt_section(const TopoDS_Shape& solid, double z, double chord
         if (loop.size() >= 3) loops.push_back(loop);
     }
     return loops;
+}
+
+// The bounding box of a Clipper loop, in mm.
+Box2 bounds(const ClipperLib::Path& loop) {
+    Box2 box;
+    for (const ClipperLib::IntPoint& p : loop)
+        box.add({static_cast<double>(p.X) / kScale, static_cast<double>(p.Y) / kScale});
+    return box;
 }
 
 ClipperLib::Path to_path(const Loop& loop) {
@@ -309,8 +318,23 @@ TEST_P(CadPlanarSection, PlanarFacesInTheSlicePlaneGiveTheirPlanarRegion) {
             const ClipperLib::Paths one = exact_union({pieces.back()}, c.tolerance);
             faces_in_plane.insert(faces_in_plane.end(), one.begin(), one.end());
         }
-        const ClipperLib::Paths exact = exact_union(pieces, c.tolerance);
+        ClipperLib::Paths exact = exact_union(pieces, c.tolerance);
         const Layer layer = slice_layer(index, z, settings);
+        // A loop of the sections beside the plane narrower than τ is a point
+        // where the surface touches the plane (boxed_sphere's sphere poles at
+        // z = ±5: a circle of radius √(2R · kHair) ≈ 3 µm): the layer gives a
+        // touch there, not a region.
+        std::erase_if(exact, [&](const ClipperLib::Path& loop) {
+            const Box2 box = bounds(loop);
+            if (distance(box.min, box.max) >= c.tolerance) return false;
+            const Vec2 centre = (box.min + box.max) * 0.5;
+            const bool touched = std::any_of(layer.touches.begin(), layer.touches.end(), [&](const Touch& t) {
+                return std::any_of(t.points.begin(), t.points.end(),
+                                   [&](Vec2 p) { return distance(p, centre) <= c.tolerance; });
+            });
+            EXPECT_TRUE(touched) << "a touch at (" << centre.x << ", " << centre.y << ")";
+            return true;
+        });
         ClipperLib::Paths lamina;
         for (const Region& r : layer.regions) {
             lamina.push_back(to_path(r.outer));
@@ -344,19 +368,25 @@ std::string planar_case_name(const ::testing::TestParamInfo<PlanarCase>& test) {
 // The planar heights that fail today, kept visible (issue 7 stays open):
 // linkrods' top faces at z = 2 (their holes are filled: the holes' walls
 // below the plane give the body loops that cover them) and its step faces at
-// z = 0.474931 and 1.474931 (0.25 mm off); boxed_sphere's faces at z = ±5
-// (the box's face around the sphere's opening keeps no hole) and at 3.5
+// z = 0.474931 and 1.474931 (0.25 mm off); boxed_sphere's face at 3.5
 // (0.0208 mm against τ = 0.02); AS1's plate top at z = 30 (the holes where
-// the rods pass through are missing as loops).
+// the rods pass through are missing as loops). At linkrods' z = 2 and AS1's
+// z = 30 the body loops along the edges where a wall meets a face in the
+// plane come out with either orientation (linkrods: the outer walls'
+// loops clockwise like the holes'; AS1: each hole's circle once each way),
+// so under the non-zero rule the holes are filled; the contours are oriented
+// from their crossings' normals (contour_chains.cpp), which along such an
+// edge probably come from the in-plane face and point straight up or down.
+// boxed_sphere's 3.5 passes with the sampler changes being made.
 INSTANTIATE_TEST_SUITE_P(SharedStepModels, CadPlanarSection,
                          ::testing::Values(PlanarCase{"occt_screw.step", 0.02, {}, {}},
                                            PlanarCase{"occt_linkrods.step", 0.02, {0.474931, 1.474931, 2}, {}},
-                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {-5, 3.5, 5}, {}},
+                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {3.5}, {}},
                                            PlanarCase{"pythonocc_as1-oc-214.stp", 0.05, {30}, {}}),
                          planar_case_name);
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, CadPlanarSection,
                          ::testing::Values(PlanarCase{"occt_linkrods.step", 0.02, {}, {0.474931, 1.474931, 2}},
-                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {}, {-5, 3.5, 5}},
+                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {}, {3.5}},
                                            PlanarCase{"pythonocc_as1-oc-214.stp", 0.05, {}, {30}}),
                          planar_case_name);
 
