@@ -5,6 +5,8 @@
 #   lamina_add_library(NAME [DEPS ...])
 #                                     a static library from the *.cpp files of the
 #                                     current folder; includes are rooted at the repo
+#   lamina_add_test_pch()             the precompiled header every test suite shares
+#                                     (call once, before the first suite)
 #   lamina_add_test_suite(NAME LABEL L [DEPS ...])
 #                                     one GoogleTest executable from the *_test.cpp
 #                                     files of the current folder, registered with CTest
@@ -68,28 +70,43 @@ function(lamina_add_executable name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
+# What every test suite is compiled with: the same flags and definitions for
+# all, so that they can share one precompiled header (lamina_test_pch below).
+function(lamina_apply_test_settings target)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    LAMINA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LAMINA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    LAMINA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  lamina_apply_warnings(${target})
+  # Precompiled, the standard headers lose their system-header shelter, and GCC 12
+  # at -O3 reports its known false positives inside std::string (GCC bug 105651
+  # and friends) at test lines; the library code keeps these warnings.
+  target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-stringop-overflow
+                         -Wno-stringop-overread -Wno-restrict)
+endfunction()
+
+# GoogleTest and the standard headers are most of what a test file parses:
+# precompiled they cut its compile time to about a third. One header, made
+# once by this small library, serves every suite (a header per suite cost
+# about 7 s of CPU each). nlohmann/json stays out: in a PCH it costs more
+# instantiation than it saves.
+function(lamina_add_test_pch)
+  add_library(lamina_test_pch STATIC ${PROJECT_SOURCE_DIR}/cmake/test_pch.cpp)
+  target_link_libraries(lamina_test_pch PRIVATE GTest::gtest)
+  lamina_apply_test_settings(lamina_test_pch)
+  target_precompile_headers(lamina_test_pch PRIVATE <gtest/gtest.h> <algorithm> <chrono> <cmath>
+                            <filesystem> <fstream> <functional> <map> <memory> <numbers>
+                            <optional> <sstream> <string> <vector>)
+endfunction()
+
 function(lamina_add_test_suite name)
   cmake_parse_arguments(ARG "" "LABEL" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
   file(GLOB support CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
   add_executable(${name} ${sources} ${support})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    LAMINA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LAMINA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-    LAMINA_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  lamina_apply_warnings(${name})
-  # GoogleTest and the standard headers are most of what a test file parses:
-  # precompiled once per suite they cut its compile time to about a third.
-  # (nlohmann/json stays out: in a PCH it costs more instantiation than it saves.)
-  # Precompiled, the standard headers lose their system-header shelter, and GCC 12
-  # at -O3 reports its known false positives inside std::string (GCC bug 105651
-  # and friends) at test lines; the library code keeps these warnings.
-  target_compile_options(${name} PRIVATE -Wno-array-bounds -Wno-stringop-overflow
-                         -Wno-stringop-overread -Wno-restrict)
-  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <chrono> <cmath>
-                            <filesystem> <fstream> <functional> <map> <memory> <numbers>
-                            <optional> <sstream> <string> <vector>)
+  lamina_apply_test_settings(${name})
+  target_precompile_headers(${name} REUSE_FROM lamina_test_pch)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABEL}" DISCOVERY_TIMEOUT 60)
 endfunction()
