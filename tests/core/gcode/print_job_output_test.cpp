@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <ostream>
 
 #include "core/gcode/print_job.hpp"
 #include "tests/core/gcode/support/analytic_solids.hpp"
@@ -26,6 +27,11 @@ struct Case {
     std::string printer;
     std::string material;
 };
+
+// How GoogleTest (and so CTest's test list) shows a case.
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << testing::name_of(c.solid) << " " << c.printer << " " << c.material;
+}
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
     return testing::name_of(info.param.solid) + "_" + (info.param.printer == "ender3" ? "ender3" : "generic_i3");

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <ostream>
 
 #include "core/gcode/print_job.hpp"
 #include "core/model/examples.hpp"
@@ -27,6 +28,9 @@ struct ExampleCase {
     std::string printer;  // the two shipped printers take turns
     std::string material;
 };
+
+// How GoogleTest (and so CTest's test list) shows a case.
+void PrintTo(const ExampleCase& c, std::ostream* os) { *os << c.model << " " << c.printer << " " << c.material; }
 
 class PrintJobFromSlicer : public ::testing::TestWithParam<ExampleCase> {};
 
