@@ -63,22 +63,49 @@ std::vector<Vec2> densify(const std::vector<Vec2>& points, bool closed, double s
     return out;
 }
 
-double exact_distance(Vec2 p, const std::vector<const ExactLoop*>& exact) {
-    double best = kInf;
-    for (const ExactLoop* loop : exact) best = std::min(best, loop->distance(p));
-    return best;
+// Every k-th point, so that about `count` remain: the pairing below is coarse
+// (the Hausdorff distance checks every point), and a sampled analytic curve
+// has thousands of pieces.
+std::vector<Vec2> thinned(std::vector<Vec2> points, std::size_t count) {
+    if (points.size() <= 2 * count) return points;
+    const std::size_t stride = points.size() / count;
+    std::vector<Vec2> out;
+    for (std::size_t k = 0; k < points.size(); k += stride) out.push_back(points[k]);
+    return out;
 }
 
 // Farthest distance from the exact loop's points to the ring (coarse: for pairing).
 double loop_to_ring(const ExactLoop& loop, const Ring& ring) {
     double worst = 0;
-    for (Vec2 p : loop.sample(loop.length() / 96)) worst = std::max(worst, ring_distance(p, ring));
+    for (Vec2 p : thinned(loop.sample(loop.length() / 96), 96)) worst = std::max(worst, ring_distance(p, ring));
     return worst;
 }
 
+// The distance to exact curves: their segments (a sampled analytic curve has
+// thousands) in a bucket grid, their arcs measured one by one.
+class ExactCurveDistance {
+public:
+    ExactCurveDistance(const std::vector<const ExactLoop*>& loops, double cell_size) : segments_(cell_size) {
+        for (const ExactLoop* loop : loops)
+            for (const CurvePiece& piece : loop->pieces) {
+                if (piece.is_arc) arcs_.push_back(&piece);
+                else segments_.add({piece.a, piece.b}, false);
+            }
+    }
+    double operator()(Vec2 p) const {
+        double best = segments_.distance(p);
+        for (const CurvePiece* arc : arcs_) best = std::min(best, arc->distance(p));
+        return best;
+    }
+
+private:
+    PolylineDistance segments_;
+    std::vector<const CurvePiece*> arcs_;
+};
+
 double ring_to_loop(const Ring& ring, const ExactLoop& loop) {
     double worst = 0;
-    for (Vec2 p : ring) worst = std::max(worst, loop.distance(p));
+    for (Vec2 p : thinned(ring, 96)) worst = std::max(worst, loop.distance(p));
     return worst;
 }
 
@@ -364,10 +391,11 @@ Hausdorff hausdorff(const std::vector<const Ring*>& output_rings, const std::vec
                     double spacing) {
     Hausdorff h;
     PolylineDistance to_output(std::max(spacing * 8, 1e-4));
+    const ExactCurveDistance exact_distance(exact, std::max(spacing * 8, 1e-4));
     for (const Ring* ring : output_rings) {
         to_output.add(*ring, true);
         for (Vec2 p : densify(*ring, true, spacing)) {
-            const double d = exact_distance(p, exact);
+            const double d = exact_distance(p);
             if (d > h.output_to_exact) h.output_to_exact = d, h.worst_output_point = p;
         }
     }
