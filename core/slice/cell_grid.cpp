@@ -31,10 +31,10 @@ void CellGrid::reset(double cell_size, Vec2 origin) {
 }
 
 int CellGrid::ix_of(double x) const {
-    return static_cast<int>(std::floor((x - origin_.x) / cell_size_));
+    return floor_index((x - origin_.x) / cell_size_);
 }
 int CellGrid::iy_of(double y) const {
-    return static_cast<int>(std::floor((y - origin_.y) / cell_size_));
+    return floor_index((y - origin_.y) / cell_size_);
 }
 Vec2 CellGrid::centre(const Cell& cell) const {
     return {origin_.x + (cell.ix + 0.5) * cell_size_, origin_.y + (cell.iy + 0.5) * cell_size_};

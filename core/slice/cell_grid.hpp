@@ -16,6 +16,14 @@
 
 namespace lamina {
 
+// floor(q) as an int, for q within the range of int: the cell index of a
+// coordinate divided by the cell size (cheaper than std::floor on baseline
+// x86-64, which has no SSE4.1 rounding instruction).
+inline int floor_index(double q) {
+    const int truncated = static_cast<int>(q);
+    return q < truncated ? truncated - 1 : truncated;
+}
+
 struct Cell {
     int ix = 0, iy = 0;
     bool below = false;      // lower voxel holds a sample

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include "core/nurbs/knot_vector.hpp"
 
@@ -44,20 +45,30 @@ void bernstein_derivative(int degree, double x, double* out) {
 
 constexpr int max_root_iterations = 60;
 
-// Value and derivative of the Bernstein polynomial c[0..degree] at x (de Casteljau).
-void bernstein_value(const double* c, int degree, double x, double& value, double& slope) {
-    double work[kMaxDegree + 1];
-    for (int k = 0; k <= degree; ++k) work[k] = c[k];
+// Value and derivative of the Bernstein polynomial g[0..degree] at x, and
+// the value of w[0..degree] (de Casteljau, both in one pass).
+void bernstein_values(const double* g, const double* w, int degree, double x, double& value,
+                      double& slope, double& weight) {
     if (degree == 0) {
-        value = work[0];
+        value = g[0];
         slope = 0;
+        weight = w[0];
         return;
+    }
+    double work_g[kMaxDegree + 1], work_w[kMaxDegree + 1];
+    for (int k = 0; k <= degree; ++k) {
+        work_g[k] = g[k];
+        work_w[k] = w[k];
     }
     const double y = 1 - x;
     for (int level = degree; level > 1; --level)
-        for (int k = 0; k < level; ++k) work[k] = y * work[k] + x * work[k + 1];
-    value = y * work[0] + x * work[1];
-    slope = degree * (work[1] - work[0]);
+        for (int k = 0; k < level; ++k) {
+            work_g[k] = y * work_g[k] + x * work_g[k + 1];
+            work_w[k] = y * work_w[k] + x * work_w[k + 1];
+        }
+    value = y * work_g[0] + x * work_g[1];
+    slope = degree * (work_g[1] - work_g[0]);
+    weight = y * work_w[0] + x * work_w[1];
 }
 
 // The root in [x0, x1] of g = Z − z_plane·W (Bernstein coefficients g, w on
@@ -74,9 +85,8 @@ double bracketed_root(const double* g, const double* w, int degree, double z_pla
     const bool lo_negative = h0 < 0;
     double x = x0 + (x1 - x0) * h0 / (h0 - h1);
     for (int k = 0; k < max_root_iterations; ++k) {
-        double value = 0, slope = 0, weight = 0, unused = 0;
-        bernstein_value(g, degree, x, value, slope);
-        bernstein_value(w, degree, x, weight, unused);
+        double value = 0, slope = 0, weight = 0;
+        bernstein_values(g, w, degree, x, value, slope, weight);
         if (std::abs(value) <= accuracy * std::abs(weight)) return x;
         if ((value < 0) == lo_negative) lo = x;
         else hi = x;
@@ -90,7 +100,31 @@ double bracketed_root(const double* g, const double* w, int degree, double z_pla
 
 }  // namespace
 
-void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt) {
+namespace {
+
+// Rows (columns) from their far sides: a row is needed unless it and both
+// neighbours are far, the neighbours on its own side. Needed ones get 0.
+void mark_needed(std::vector<signed char>& side, int& first, int& last) {
+    const int n = static_cast<int>(side.size());
+    signed char previous = 0;
+    first = n;
+    last = -1;
+    for (int k = 0; k < n; ++k) {
+        const signed char own = side[static_cast<std::size_t>(k)];
+        const signed char next = k + 1 < n ? side[static_cast<std::size_t>(k + 1)] : own;
+        const bool needed = own == 0 || (k > 0 && previous != own) || next != own;
+        previous = own;
+        if (needed) {
+            side[static_cast<std::size_t>(k)] = 0;
+            first = std::min(first, k);
+            last = k;
+        }
+    }
+}
+
+}  // namespace
+
+void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt, double z_plane, double reach) {
     patch_ = &patch;
     ns_ = ns;
     nt_ = nt;
@@ -107,40 +141,118 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt) {
     for (int j = 0; j < nt; ++j)
         bernstein(patch.degree_v, static_cast<double>(j) / (nt - 1),
                   &basis_t_[static_cast<std::size_t>(j * cols)]);
-    partial_.assign(static_cast<std::size_t>(ns * cols), Vec4{0, 0, 0, 0});
+    partial_.resize(static_cast<std::size_t>(ns * cols));
+    row_side_.resize(static_cast<std::size_t>(ns));
+    col_side_.resize(static_cast<std::size_t>(nt));
+    heights_.resize(static_cast<std::size_t>(ns * nt));
+    // The common degrees with loops of known length (the same sums).
+    if (rows == 3 && cols == 3) evaluate_heights<3, 3>(z_plane, reach);
+    else if (rows == 3 && cols == 2) evaluate_heights<3, 2>(z_plane, reach);
+    else if (rows == 2 && cols == 3) evaluate_heights<2, 3>(z_plane, reach);
+    else if (rows == 2 && cols == 2) evaluate_heights<2, 2>(z_plane, reach);
+    else if (rows == 4 && cols == 4) evaluate_heights<4, 4>(z_plane, reach);
+    else evaluate_heights<0, 0>(z_plane, reach);
+}
+
+template <int kRows, int kCols>
+void PatchGrid::evaluate_heights(double z_plane, double reach) {
+    const int rows = kRows > 0 ? kRows : rows_, cols = kCols > 0 ? kCols : cols_;
+    const int ns = ns_, nt = nt_;
+    const Vec4* net = patch_->control_points.data();
+    const double margin = reach + 1e-9;  // far above rounding: a conservative test
+    // +1 (−1) if every control height z[k] / w[k] lies above (below) the band.
+    auto far_side = [&](const double* z, const double* w, int count) {
+        double low = std::numeric_limits<double>::infinity(), high = -low;
+        for (int k = 0; k < count; ++k) {
+            if (!(w[k] > 0)) return 0;
+            const double height = z[k] / w[k];
+            low = std::min(low, height);
+            high = std::max(high, height);
+        }
+        return low > z_plane + margin ? 1 : high < z_plane - margin ? -1 : 0;
+    };
+    double z[kMaxDegree + 1], w[kMaxDegree + 1];
     for (int i = 0; i < ns; ++i) {
         const double* bs = &basis_s_[static_cast<std::size_t>(i * rows)];
         Vec4* row = &partial_[static_cast<std::size_t>(i * cols)];
-        for (int a = 0; a < rows; ++a)
-            for (int b = 0; b < cols; ++b) row[b] = row[b] + patch.cp(a, b) * bs[a];
+        for (int b = 0; b < cols; ++b) {
+            Vec4 sum{0, 0, 0, 0};
+            for (int a = 0; a < rows; ++a) sum = sum + net[a * cols + b] * bs[a];
+            row[b] = sum;
+            z[b] = sum.z;
+            w[b] = sum.w;
+        }
+        row_side_[static_cast<std::size_t>(i)] = static_cast<signed char>(far_side(z, w, cols));
     }
+    // The columns' control heights (z and w of s ↦ S(s, t_j)).
+    for (int j = 0; j < nt; ++j) {
+        const double* bt = &basis_t_[static_cast<std::size_t>(j * cols)];
+        for (int a = 0; a < rows; ++a) {
+            double za = 0, wa = 0;
+            for (int b = 0; b < cols; ++b) {
+                za = za + net[a * cols + b].z * bt[b];
+                wa = wa + net[a * cols + b].w * bt[b];
+            }
+            z[a] = za;
+            w[a] = wa;
+        }
+        col_side_[static_cast<std::size_t>(j)] = static_cast<signed char>(far_side(z, w, rows));
+    }
+    mark_needed(row_side_, first_row_, last_row_);
+    mark_needed(col_side_, first_col_, last_col_);
     // Heights only (z and w of each point): most grid points are too far
     // from the plane to become samples, and their x, y are never needed.
-    heights_.resize(static_cast<std::size_t>(ns * nt));
     for (int i = 0; i < ns; ++i) {
+        double* out = &heights_[static_cast<std::size_t>(i * nt)];
+        const int row_side = row_side_[static_cast<std::size_t>(i)];
+        if (row_side != 0) {
+            std::fill(out, out + nt, z_plane + row_side * far_mm);
+            continue;
+        }
         const Vec4* row = &partial_[static_cast<std::size_t>(i * cols)];
         for (int j = 0; j < nt; ++j) {
-            const double* bt = &basis_t_[static_cast<std::size_t>(j * cols)];
-            double z = 0, w = 0;
-            for (int b = 0; b < cols; ++b) {
-                z = z + row[b].z * bt[b];
-                w = w + row[b].w * bt[b];
+            const int col_side = col_side_[static_cast<std::size_t>(j)];
+            if (col_side != 0) {
+                out[j] = z_plane + col_side * far_mm;
+                continue;
             }
-            heights_[static_cast<std::size_t>(i * nt + j)] = z / w;
+            const double* bt = &basis_t_[static_cast<std::size_t>(j * cols)];
+            double zj = 0, wj = 0;
+            for (int b = 0; b < cols; ++b) {
+                zj = zj + row[b].z * bt[b];
+                wj = wj + row[b].w * bt[b];
+            }
+            out[j] = zj / wj;
         }
     }
 }
 
-Vec3 PatchGrid::at(int i, int j) const {
-    const Vec4* row = &partial_[static_cast<std::size_t>(i * cols_)];
-    const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
+namespace {
+
+template <int kCols>
+Vec3 point_on_row(const Vec4* row, const double* bt, int count, double z) {
+    const int cols = kCols > 0 ? kCols : count;
     double x = 0, y = 0, w = 0;
-    for (int b = 0; b < cols_; ++b) {
+    for (int b = 0; b < cols; ++b) {
         x = x + row[b].x * bt[b];
         y = y + row[b].y * bt[b];
         w = w + row[b].w * bt[b];
     }
-    return {x / w, y / w, heights_[static_cast<std::size_t>(i * nt_ + j)]};
+    return {x / w, y / w, z};
+}
+
+}  // namespace
+
+Vec3 PatchGrid::at(int i, int j) const {
+    const Vec4* row = &partial_[static_cast<std::size_t>(i * cols_)];
+    const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
+    const double z = heights_[static_cast<std::size_t>(i * nt_ + j)];
+    switch (cols_) {
+        case 2: return point_on_row<2>(row, bt, 2, z);
+        case 3: return point_on_row<3>(row, bt, 3, z);
+        case 4: return point_on_row<4>(row, bt, 4, z);
+        default: return point_on_row<0>(row, bt, cols_, z);
+    }
 }
 
 Vec3 patch_point(const BezierPatch& patch, double s, double t) {

@@ -4,7 +4,12 @@
 // along t (z and w only; x and y of the points
 // that become samples on demand). The contractions are the grid's iso-curves (row i: the curve
 // t ↦ S(s_i, t); column j: s ↦ S(s, t_j)), kept so that a crossing on a grid
-// edge is root-found on one curve instead of the whole net. Also evaluates single points with first derivatives. Scratch buffers
+// edge is root-found on one curve instead of the whole net. Only the heights
+// of points that may lie near the slicing plane are computed: a row (column)
+// whose iso-curve's control heights all lie beyond the reach of the plane is
+// far from it everywhere (a rational Bezier curve with positive weights lies
+// in the hull of its control points), and its points only need their side.
+// Also evaluates single points with first derivatives. Scratch buffers
 // live in the object; one per thread.
 #pragma once
 
@@ -18,13 +23,28 @@ namespace lamina {
 class PatchGrid {
 public:
     // Evaluates `patch` at s_i = i/(ns-1), t_j = j/(nt-1); ns, nt >= 2.
-    // Results are row-major [i * nt + j].
-    void evaluate(const BezierPatch& patch, int ns, int nt);
+    // Results are row-major [i * nt + j]. The height z is computed at (i, j)
+    // when row i and column j are both needed (see needed_row); elsewhere
+    // the point lies more than `reach` from z_plane, and z_at gives
+    // z_plane ± far_mm on its side of the plane.
+    void evaluate(const BezierPatch& patch, int ns, int nt, double z_plane, double reach);
     // The point (i, j), computed on demand; its z alone is tabled.
     Vec3 at(int i, int j) const;
     double z_at(int i, int j) const { return heights_[static_cast<std::size_t>(i * nt_ + j)]; }
     int ns() const { return ns_; }
     int nt() const { return nt_; }
+    // A row is needed when its iso-curve may come within reach of the plane,
+    // or its neighbour's may, or its neighbour lies far on the other side;
+    // likewise a column. The needed rows lie in [first_row, last_row] (empty
+    // when first_row > last_row), the needed columns in [first_col, last_col].
+    bool needed_row(int i) const { return row_side_[static_cast<std::size_t>(i)] == 0; }
+    bool needed_col(int j) const { return col_side_[static_cast<std::size_t>(j)] == 0; }
+    int first_row() const { return first_row_; }
+    int last_row() const { return last_row_; }
+    int first_col() const { return first_col_; }
+    int last_col() const { return last_col_; }
+    // The height offset of points not computed (mm; beyond any model).
+    static constexpr double far_mm = 1e30;
 
     // The exact surface point where the grid edge from (i, j) to (i, j+1)
     // (along_t) or to (i+1, j) (along s) meets the plane z = z_plane. h0, h1:
@@ -36,6 +56,9 @@ public:
 private:
     const Vec4* row_curve(int i) const { return &partial_[static_cast<std::size_t>(i * cols_)]; }
     const Vec4* column_curve(int j);  // s ↦ S(s, t_j), rows_ coefficients
+    // evaluate()'s sums for a net of kRows × kCols (0: the patch's own).
+    template <int kRows, int kCols>
+    void evaluate_heights(double z_plane, double reach);
 
     const BezierPatch* patch_ = nullptr;
     int ns_ = 0, nt_ = 0, rows_ = 0, cols_ = 0;
@@ -44,6 +67,9 @@ private:
     std::vector<double> heights_;  // z of every point, [i * nt + j]
     std::vector<Vec4> column_;     // lazily built column curves, [j * rows + a]
     std::vector<char> has_column_;
+    // Per row / column: 0 needed, +1 or −1 wholly far above or below.
+    std::vector<signed char> row_side_, col_side_;
+    int first_row_ = 0, last_row_ = -1, first_col_ = 0, last_col_ = -1;
 };
 
 // Bernstein polynomials of degree n at x (n <= kMaxDegree), into out[0..n].

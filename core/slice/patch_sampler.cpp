@@ -8,6 +8,7 @@
 #include "core/nurbs/bezier_eval.hpp"
 #include "core/nurbs/knot_vector.hpp"
 #include "core/nurbs/patch_bounds.hpp"
+#include "core/slice/cell_grid.hpp"
 #include "core/slice/patch_halving.hpp"
 #include "core/slice/tangent_points.hpp"
 #include "core/slice/trim_region.hpp"
@@ -161,8 +162,8 @@ bool PatchSampler::changes_cell(Vec3 p, double height) {
     // cell by the signs of its samples' heights and keeps the first sample
     // nearest the plane: a later sample of the same cell with a sign already
     // seen there and no nearer the plane changes nothing, and is not stored.
-    const int ix = static_cast<int>(std::floor(p.x / tau_));
-    const int iy = static_cast<int>(std::floor(p.y / tau_));
+    const int ix = floor_index(p.x / tau_);
+    const int iy = floor_index(p.y / tau_);
     const unsigned sign = height < 0 ? 1u : height > 0 ? 4u : 2u;
     const double nearness = std::abs(height);
     const auto slot = static_cast<std::size_t>(
@@ -229,32 +230,55 @@ int PatchSampler::add_trim_end(const BezierPatch& piece, int i, int j, int kept_
 }
 
 void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerSamples& out) {
-    grid_.evaluate(piece, ns, nt);
+    grid_.evaluate(piece, ns, nt, z_, tau_);
     heights_.resize(static_cast<std::size_t>(ns * nt));
     auto h = [&](int i, int j) -> double& { return heights_[static_cast<std::size_t>(i * nt + j)]; };
     auto s_of = [&](int i) { return static_cast<double>(i) / (ns - 1); };
     auto t_of = [&](int j) { return static_cast<double>(j) / (nt - 1); };
+    const bool trimmed = !face_->trim.empty();
+    near_.clear();
     start_cell_cache();
-    for (int i = 0; i < ns; ++i)
-        for (int j = 0; j < nt; ++j) {
-            double height = snap(grid_.z_at(i, j) - z_);
-            h(i, j) = height;
-            if (std::abs(height) > tau_ || !kept(piece, s_of(i), t_of(j))) continue;
-            Vec3 p = grid_.at(i, j);
-            if (changes_cell(p, height)) add_sample(piece, s_of(i), t_of(j), p, height, false, out);
+    for (int i = 0; i < ns; ++i) {
+        if (!grid_.needed_row(i)) {  // wholly far from the plane: its side only
+            std::fill_n(&h(i, 0), nt, grid_.z_at(i, 0) - z_);
+            continue;
         }
+        const double s = s_of(i);
+        double* row = &h(i, 0);
+        for (int j = 0; j < nt; ++j) {
+            const double height = snap(grid_.z_at(i, j) - z_);
+            row[j] = height;
+            if (!grid_.needed_col(j) || std::abs(height) > tau_) continue;
+            near_.push_back(i * nt + j);
+            const double t = t_of(j);
+            if (trimmed && !kept(piece, s, t)) continue;
+            Vec3 p = grid_.at(i, j);
+            if (changes_cell(p, height)) add_sample(piece, s, t, p, height, false, out);
+        }
+    }
+    // Every point within τ of the plane, and its neighbours, lie in the
+    // window of needed rows and columns; points outside it are far, all of
+    // one side across each grid edge: no crossing, no touch.
+    const int first_row = grid_.first_row(), last_row = grid_.last_row();
+    const int first_col = grid_.first_col(), last_col = grid_.last_col();
+    if (first_row > last_row || first_col > last_col) return;
     // Touches between grid points: samples exactly on the plane.
-    for (Vec2 st : tangent_points(piece, z_, heights_, ns, nt, tau_)) {
+    touch_points_.clear();
+    tangent_points(piece, z_, heights_, ns, nt, tau_, near_, touch_points_);
+    for (Vec2 st : touch_points_) {
         const Vec3 p = patch_point(piece, st.x, st.y);
         if (kept(piece, st.x, st.y) && changes_cell(p, 0.0)) add_sample(piece, st.x, st.y, p, 0.0, false, out);
     }
-    // Crossings on grid edges: +1 side is height >= 0.
+    // Crossings on grid edges: +1 side is height >= 0. Edges with a needed
+    // point at one end at least.
+    const int i0 = std::max(first_row - 1, 0), i1 = last_row;
+    const int j0 = std::max(first_col - 1, 0), j1 = last_col;
     edge_s_.assign(static_cast<std::size_t>(ns * nt), -1);
     edge_t_.assign(static_cast<std::size_t>(ns * nt), -1);
     auto es = [&](int i, int j) -> int& { return edge_s_[static_cast<std::size_t>(i * nt + j)]; };
     auto et = [&](int i, int j) -> int& { return edge_t_[static_cast<std::size_t>(i * nt + j)]; };
-    for (int i = 0; i < ns; ++i)
-        for (int j = 0; j < nt; ++j) {
+    for (int i = i0; i <= i1; ++i)
+        for (int j = j0; j <= j1; ++j) {
             bool up = h(i, j) >= 0;
             if (i + 1 < ns && (h(i + 1, j) >= 0) != up)
                 es(i, j) = add_crossing(piece, i, j, false, h(i, j), h(i + 1, j), out);
@@ -264,9 +288,11 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
     auto link = [&](int a, int b) {
         if (a >= 0 && b >= 0) out.links.push_back(CrossingLink{a, b});
     };
-    for (int i = 0; i + 1 < ns; ++i)
-        for (int j = 0; j + 1 < nt; ++j) {
+    // The cells holding those edges.
+    for (int i = i0; i <= std::min(i1, ns - 2); ++i)
+        for (int j = std::max(j0 - 1, 0); j <= std::min(j1, nt - 2); ++j) {
             int bottom = es(i, j), top = es(i, j + 1), left = et(i, j), right = et(i + 1, j);
+            if ((bottom & top & left & right) == -1) continue;  // all −1: no crossing
             int present = (bottom != -1) + (top != -1) + (left != -1) + (right != -1);
             if (present == 2) {
                 int found[2], k = 0, edge[2] = {0, 0};

@@ -75,6 +75,8 @@ private:
     double tau_ = 0;
     PatchGrid grid_;
     std::vector<double> heights_;
+    std::vector<int> near_;           // grid points within τ of the plane
+    std::vector<Vec2> touch_points_;  // tangent points of the piece
     std::vector<int> edge_s_, edge_t_;
     std::vector<BezierPatch> pool_;  // the pending pieces' reused buffers
     std::vector<int> depth_;         // their split depths

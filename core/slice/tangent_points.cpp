@@ -67,29 +67,51 @@ bool worth_refining(double h0, double h1, double h2, double reach) {
 
 }  // namespace
 
-std::vector<Vec2> tangent_points(const BezierPatch& piece, double z_plane,
-                                 const std::vector<double>& heights, int ns, int nt,
-                                 double tolerance) {
-    std::vector<Vec2> points;
+void tangent_points(const BezierPatch& piece, double z_plane, const std::vector<double>& heights,
+                    int ns, int nt, double tolerance, const std::vector<int>& near,
+                    std::vector<Vec2>& out) {
+    auto h = [&](int i, int j) { return heights[static_cast<std::size_t>(i * nt + j)]; };
     // A grid already on the plane shows the touch (a knot line, a border):
     // more samples along it, a rounding error either side of a cell edge,
     // would only widen its band.
-    if (std::any_of(heights.begin(), heights.end(), [](double h) { return h == 0; })) return points;
+    for (int k : near)
+        if (heights[static_cast<std::size_t>(k)] == 0) return;
     const double reach = 1e-3 * tolerance;
-    auto h = [&](int i, int j) { return heights[static_cast<std::size_t>(i * nt + j)]; };
     const double ds = 1.0 / (ns - 1), dt = 1.0 / (nt - 1);
     auto at = [&](int i, int j) { return Vec2{i * ds, j * dt}; };
     Vec2 found;
-    for (int i = 0; i < ns; ++i)  // rows: along t
-        for (int j = 1; j + 1 < nt; ++j)
-            if (worth_refining(h(i, j - 1), h(i, j), h(i, j + 1), reach) &&
-                refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i, j - 1), at(i, j + 1), {ds, 0}, found))
-                points.push_back(found);
-    for (int j = 0; j < nt; ++j)  // columns: along s
-        for (int i = 1; i + 1 < ns; ++i)
-            if (worth_refining(h(i - 1, j), h(i, j), h(i + 1, j), reach) &&
-                refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i - 1, j), at(i + 1, j), {0, dt}, found))
-                points.push_back(found);
+    // Most grid points fail at once: not the least |height| of their three
+    // (the cheapest of worth_refining's checks first).
+    auto worth = [reach](double h0, double h1, double h2) {
+        const double a = std::abs(h1);
+        return a <= std::abs(h0) && a <= std::abs(h2) && worth_refining(h0, h1, h2, reach);
+    };
+    // Rows (along t) in the order of the grid, then columns (along s) in
+    // theirs: the few candidates across are kept and sorted.
+    std::vector<int> across;
+    for (int k : near) {
+        const int i = k / nt, j = k % nt;
+        if (j >= 1 && j + 1 < nt && worth(h(i, j - 1), h(i, j), h(i, j + 1)) &&
+            refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i, j - 1), at(i, j + 1), {ds, 0}, found))
+            out.push_back(found);
+        if (i >= 1 && i + 1 < ns && worth(h(i - 1, j), h(i, j), h(i + 1, j))) across.push_back(j * ns + i);
+    }
+    std::sort(across.begin(), across.end());
+    for (int k : across) {
+        const int j = k / ns, i = k % ns;
+        if (refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i - 1, j), at(i + 1, j), {0, dt}, found))
+            out.push_back(found);
+    }
+}
+
+std::vector<Vec2> tangent_points(const BezierPatch& piece, double z_plane,
+                                 const std::vector<double>& heights, int ns, int nt,
+                                 double tolerance) {
+    std::vector<int> near;
+    for (int k = 0; k < ns * nt; ++k)
+        if (std::abs(heights[static_cast<std::size_t>(k)]) <= tolerance) near.push_back(k);
+    std::vector<Vec2> points;
+    tangent_points(piece, z_plane, heights, ns, nt, tolerance, near, points);
     return points;
 }
 

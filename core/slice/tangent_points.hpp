@@ -8,8 +8,10 @@
 // through three neighbours puts within 1e-3 τ of the plane is refined
 // (golden-section search along the line, then alternately across, for a
 // point touch between lines); those that reach the plane within
-// on_plane_epsilon_mm are returned as local (s, t) of the piece. A piece
-// whose grid already has a point on the plane gets none.
+// on_plane_epsilon_mm are returned as local (s, t) of the piece. Only grid
+// points within τ of the plane are looked at (a touch has one within a grid
+// spacing, under τ/2). A piece whose grid already has a point on the plane
+// gets none.
 // Run by the slicing thread, per piece, inside PatchSampler.
 #pragma once
 
@@ -21,7 +23,14 @@
 namespace lamina {
 
 // heights: z − z_plane on the ns × nt grid s_i = i/(ns−1), t_j = j/(nt−1),
-// row-major [i * nt + j].
+// row-major [i * nt + j]; `near`: the indices i * nt + j, in increasing
+// order, of every height within τ of 0 (the heights of their four
+// neighbours must be true ones). The points are appended to `out`.
+void tangent_points(const BezierPatch& piece, double z_plane, const std::vector<double>& heights,
+                    int ns, int nt, double tolerance, const std::vector<int>& near,
+                    std::vector<Vec2>& out);
+
+// The same over the whole grid, returned.
 std::vector<Vec2> tangent_points(const BezierPatch& piece, double z_plane,
                                  const std::vector<double>& heights, int ns, int nt,
                                  double tolerance);
