@@ -1,1 +1,1 @@
-lamina_add_library(lamina_core_import DEPS lamina_core_slice lamina_core_nurbs lamina_core_base)
+lamina_add_library(lamina_core_import DEPS lamina_core_slice lamina_core_model lamina_core_nurbs lamina_core_base)

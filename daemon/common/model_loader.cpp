@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/import/body_orientation.hpp"
 #include "core/import/stl_reader.hpp"
 #include "core/model/model_json.hpp"
 #include "daemon/common/file_io.hpp"
@@ -37,7 +38,11 @@ Model load_model_file(const std::string& path, std::vector<std::string>* warning
         if (warnings) warnings->insert(warnings->end(), found.begin(), found.end());
     };
     const std::string extension = lower_case_extension(path);
-    if (extension == ".json") return parse_model_json(read_file(path), path);
+    if (extension == ".json") {
+        Model model = parse_model_json(read_file(path), path);
+        keep(turn_inverted_bodies_outward(model));
+        return model;
+    }
     if (extension == ".step" || extension == ".stp" || extension == ".iges" || extension == ".igs") {
 #ifdef LAMINA_HAVE_CAD_IMPORT
         CadImport imported = import_cad_file(path, {options.tolerance_mm / 10});

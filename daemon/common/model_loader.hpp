@@ -21,6 +21,9 @@ struct ModelLoadOptions {
 
 // Warnings from the importers (an open shell, repaired mesh facets, a face
 // trimmed on the wrong side) are appended to `warnings` when it is given.
+// A closed JSON body that is inside out is turned outward and named in a
+// warning (body_orientation.hpp); STL meshes are turned by their own winding
+// repair, STEP/IGES shells by OpenCASCADE's reader.
 Model load_model_file(const std::string& path, std::vector<std::string>* warnings = nullptr,
                       const ModelLoadOptions& options = {});
 

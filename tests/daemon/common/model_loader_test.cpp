@@ -1,6 +1,7 @@
 // Specification of load_model_file for the native format: .json files load
-// through the lamina-nurbs reader (its messages keep the path), unknown file
-// types are refused naming the known ones. (STEP/IGES/STL import is tested
+// through the lamina-nurbs reader (its messages keep the path), inside-out
+// bodies are turned outward with a warning, unknown file types are refused
+// naming the known ones. (STEP/IGES/STL import is tested
 // with the importers.)
 #include <gtest/gtest.h>
 
@@ -47,6 +48,19 @@ TEST_F(ModelLoader, LoadsTheCommittedExampleJson) {
         load_model_file(std::string(LAMINA_SOURCE_DIR) + "/examples/models/two_spheres.json");
     ASSERT_EQ(model.bodies.size(), 2u);
     EXPECT_EQ(model.bodies[1].name, "right");
+}
+
+// ../shared/models/torus.json says "reversed": false, but its Su × Sv points
+// into the tube: loaded, it is turned outward and the user is told.
+TEST_F(ModelLoader, AnInsideOutJsonBodyIsTurnedOutwardWithAWarning) {
+    std::vector<std::string> warnings;
+    const Model model = load_model_file(std::string(LAMINA_SHARED_DIR) + "/models/torus.json", &warnings);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("'torus' is inside out"), std::string::npos) << warnings[0];
+    EXPECT_TRUE(model.bodies.at(0).faces.at(0).reversed);
+    warnings.clear();
+    load_model_file(std::string(LAMINA_SOURCE_DIR) + "/examples/models/torus.json", &warnings);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
 }
 
 TEST_F(ModelLoader, ExtensionIsCaseInsensitive) {
