@@ -152,10 +152,10 @@ int curve_segments(const ContourCurve& curve) {
     return static_cast<int>(curve.control_points.size()) - 3;
 }
 
-Vec2 evaluate_curve(const ContourCurve& curve, double u) {
-    int segments = curve_segments(curve);
-    int i = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
-    double x = u - i;
+namespace {
+
+// The point at x in [0, 1] of segment i (evaluate_curve at u = i + x).
+Vec2 segment_point(const ContourCurve& curve, int i, double x) {
     double b0 = (1 - x) * (1 - x) * (1 - x) / 6;
     double b1 = (3 * x * x * x - 6 * x * x + 4) / 6;
     double b2 = (-3 * x * x * x + 3 * x * x + 3 * x + 1) / 6;
@@ -163,6 +163,14 @@ Vec2 evaluate_curve(const ContourCurve& curve, double u) {
     const auto& c = curve.control_points;
     auto k = static_cast<std::size_t>(i);
     return c[k] * b0 + c[k + 1] * b1 + c[k + 2] * b2 + c[k + 3] * b3;
+}
+
+}  // namespace
+
+Vec2 evaluate_curve(const ContourCurve& curve, double u) {
+    int segments = curve_segments(curve);
+    int i = std::clamp(static_cast<int>(std::floor(u)), 0, segments - 1);
+    return segment_point(curve, i, u - i);
 }
 
 FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance) {
@@ -191,29 +199,32 @@ FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double t
             params.push_back(s);
             Vec2 a = q[static_cast<std::size_t>(s)];
             Vec2 b = q[(static_cast<std::size_t>(s) + 1) % q.size()];
-            Vec2 middle = evaluate_curve(curve, s + 0.5);
+            // (segment_point(curve, s, x) is evaluate_curve(curve, s + x) for x < 1.)
+            Vec2 middle = segment_point(curve, s, 0.5);
             if (point_segment_distance(middle, a, b) > tolerance / 4) {
                 for (int k = 1; k < 8; ++k) {
-                    polyline.push_back(evaluate_curve(curve, s + k / 8.0));
+                    polyline.push_back(segment_point(curve, s, k / 8.0));
                     params.push_back(s + k / 8.0);
                 }
             }
         }
         if (!closed) polyline.push_back(q.back());
         // Deviation of every input point from the curve (via a fine polyline per span).
-        double worst = 0;
+        double worst_squared = 0;  // the square root once: it keeps the order
         for (std::size_t c = 0; c + 1 < chosen.size() || (closed && c < chosen.size()); ++c) {
             std::size_t from = chosen[c];
             std::size_t to = c + 1 < chosen.size() ? chosen[c + 1] : chosen[0] + n;
             Vec2 fine[9];
-            for (int k = 0; k <= 8; ++k) fine[k] = evaluate_curve(curve, static_cast<double>(c) + k / 8.0);
+            for (int k = 0; k < 8; ++k) fine[k] = segment_point(curve, static_cast<int>(c), k / 8.0);
+            fine[8] = evaluate_curve(curve, static_cast<double>(c) + 1);
             for (std::size_t k = from + 1; k < to; ++k) {
                 double d2 = 1e300;
                 for (int f = 0; f < 8; ++f)
                     d2 = std::min(d2, point_segment_distance_squared(points[k % n], fine[f], fine[f + 1]));
-                worst = std::max(worst, std::sqrt(d2));
+                worst_squared = std::max(worst_squared, d2);
             }
         }
+        const double worst = std::sqrt(worst_squared);
         result.curve = std::move(curve);
         result.polyline = std::move(polyline);
         result.max_deviation = worst;

@@ -133,14 +133,23 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt, double z_plan
     cols_ = cols;
     has_column_.assign(static_cast<std::size_t>(nt), 0);
     column_.resize(static_cast<std::size_t>(nt * rows));
-    basis_s_.resize(static_cast<std::size_t>(ns * rows));
-    basis_t_.resize(static_cast<std::size_t>(nt * cols));
-    for (int i = 0; i < ns; ++i)
-        bernstein(patch.degree_u, static_cast<double>(i) / (ns - 1),
-                  &basis_s_[static_cast<std::size_t>(i * rows)]);
-    for (int j = 0; j < nt; ++j)
-        bernstein(patch.degree_v, static_cast<double>(j) / (nt - 1),
-                  &basis_t_[static_cast<std::size_t>(j * cols)]);
+    // Most pieces share their degrees and grid sizes: the tables are kept.
+    if (patch.degree_u != basis_s_degree_ || ns != basis_s_count_) {
+        basis_s_.resize(static_cast<std::size_t>(ns * rows));
+        for (int i = 0; i < ns; ++i)
+            bernstein(patch.degree_u, static_cast<double>(i) / (ns - 1),
+                      &basis_s_[static_cast<std::size_t>(i * rows)]);
+        basis_s_degree_ = patch.degree_u;
+        basis_s_count_ = ns;
+    }
+    if (patch.degree_v != basis_t_degree_ || nt != basis_t_count_) {
+        basis_t_.resize(static_cast<std::size_t>(nt * cols));
+        for (int j = 0; j < nt; ++j)
+            bernstein(patch.degree_v, static_cast<double>(j) / (nt - 1),
+                      &basis_t_[static_cast<std::size_t>(j * cols)]);
+        basis_t_degree_ = patch.degree_v;
+        basis_t_count_ = nt;
+    }
     partial_.resize(static_cast<std::size_t>(ns * cols));
     row_side_.resize(static_cast<std::size_t>(ns));
     col_side_.resize(static_cast<std::size_t>(nt));

@@ -63,6 +63,8 @@ private:
     const BezierPatch* patch_ = nullptr;
     int ns_ = 0, nt_ = 0, rows_ = 0, cols_ = 0;
     std::vector<double> basis_s_, basis_t_;
+    int basis_s_degree_ = -1, basis_s_count_ = 0;  // what basis_s_ holds
+    int basis_t_degree_ = -1, basis_t_count_ = 0;
     std::vector<Vec4> partial_;  // [i * cols + b]: contracted along s (row curves)
     std::vector<double> heights_;  // z of every point, [i * nt + j]
     std::vector<Vec4> column_;     // lazily built column curves, [j * rows + a]

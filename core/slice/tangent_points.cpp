@@ -36,13 +36,17 @@ Vec2 line_extremum(const BezierPatch& piece, double z_plane, double sign, Vec2 a
 Vec2 clamp01(Vec2 p) { return {std::clamp(p.x, 0.0, 1.0), std::clamp(p.y, 0.0, 1.0)}; }
 
 // From the extremum along one grid line, alternate across and along (steps
-// of one grid spacing each way) until the height reaches the plane.
+// of one grid spacing each way) until the height reaches the plane — or
+// passes through it: a dip smaller than the grid spacing (the plane 1e-7 mm
+// inside a pole or an apex), which no grid point sees, is a touch at this
+// resolution too (rejected, its cells were all WEAK and the touch was lost).
 bool refine(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 b, Vec2 across,
             Vec2& out) {
+    auto reaches = [&](Vec2 q) { return sign * (patch_z(piece, q.x, q.y) - z_plane) <= on_plane_epsilon_mm; };
     Vec2 p = line_extremum(piece, z_plane, sign, a, b);
     const Vec2 along = (b - a) / 2;
     for (int round = 0; round < 4; ++round) {
-        if (std::abs(patch_z(piece, p.x, p.y) - z_plane) <= on_plane_epsilon_mm) {
+        if (reaches(p)) {
             out = p;
             return true;
         }
@@ -50,7 +54,7 @@ bool refine(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 
         const Vec2 step = cross ? across : along;
         p = line_extremum(piece, z_plane, sign, clamp01(p - step), clamp01(p + step));
     }
-    if (std::abs(patch_z(piece, p.x, p.y) - z_plane) > on_plane_epsilon_mm) return false;
+    if (!reaches(p)) return false;
     out = p;
     return true;
 }
@@ -90,11 +94,12 @@ void tangent_points(const BezierPatch& piece, double z_plane, const std::vector<
     // theirs: the few candidates across are kept and sorted.
     std::vector<int> across;
     for (int k : near) {
-        const int i = k / nt, j = k % nt;
-        if (j >= 1 && j + 1 < nt && worth(h(i, j - 1), h(i, j), h(i, j + 1)) &&
-            refine(piece, z_plane, h(i, j) > 0 ? 1.0 : -1.0, at(i, j - 1), at(i, j + 1), {ds, 0}, found))
+        const int i = k / nt, j = k - i * nt;
+        const double* c = &heights[static_cast<std::size_t>(k)];
+        if (j >= 1 && j + 1 < nt && worth(c[-1], c[0], c[1]) &&
+            refine(piece, z_plane, c[0] > 0 ? 1.0 : -1.0, at(i, j - 1), at(i, j + 1), {ds, 0}, found))
             out.push_back(found);
-        if (i >= 1 && i + 1 < ns && worth(h(i - 1, j), h(i, j), h(i + 1, j))) across.push_back(j * ns + i);
+        if (i >= 1 && i + 1 < ns && worth(c[-nt], c[0], c[nt])) across.push_back(j * ns + i);
     }
     std::sort(across.begin(), across.end());
     for (int k : across) {
