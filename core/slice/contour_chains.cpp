@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "core/slice/patch_sampler.hpp"
+#include "core/slice/material_side.hpp"
 
 namespace lamina {
 namespace {
@@ -100,6 +100,30 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         edge_ids_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(edges_[e].second)]++)] = static_cast<int>(e);
     }
     edge_used_.assign(edges_.size(), false);
+    // A ridge lying in the plane (the surface below it on both sides: a mesh's
+    // ring of edges at a torus's top) is traced from both sides: every piece
+    // of it is an edge twice over between two grid points on the plane. That
+    // is a touch, not a boundary: both copies are left out of the chains
+    // (walked, the two copies could make two loops round the ridge, of one
+    // orientation, that filled what it encloses).
+    ridge_.clear();
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+        auto [a, b] = edges_[e];
+        if (node_on_vertex_[static_cast<std::size_t>(a)] && node_on_vertex_[static_cast<std::size_t>(b)])
+            ridge_.push_back({std::min(a, b), std::max(a, b), static_cast<int>(e)});
+    }
+    std::sort(ridge_.begin(), ridge_.end());
+    for (std::size_t k = 0; k + 1 < ridge_.size();) {
+        std::size_t end = k + 1;
+        while (end < ridge_.size() && ridge_[end][0] == ridge_[k][0] && ridge_[end][1] == ridge_[k][1]) ++end;
+        if (end - k == 2) {
+            for (std::size_t r = k; r < end; ++r) edge_used_[static_cast<std::size_t>(ridge_[r][2])] = true;
+            if (degenerate_points)
+                for (int n : {ridge_[k][0], ridge_[k][1]})
+                    degenerate_points->push_back(node_position_[static_cast<std::size_t>(n)]);
+        }
+        k = end;
+    }
     // An unused edge at the node, or −1.
     auto unused_edge = [&](std::size_t node) {
         for (int k = first_edge_[node]; k < first_edge_[node + 1]; ++k) {
@@ -212,11 +236,11 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
             for (std::size_t k = 0; k < count; ++k) {
                 std::size_t i = k * n / count;
                 Vec2 tangent = contour.points[(i + 1) % n] - contour.points[(i + n - 1) % n];
-                // The sum of the normals of the node's crossings.
-                Vec3 normal{0, 0, 0};
+                // The sum of the horizontal outward normals of the node's crossings.
+                Vec2 normal{0, 0};
                 for (int c = node_first_crossing_[static_cast<std::size_t>(chain.nodes[i])]; c >= 0;
                      c = next_crossing_[static_cast<std::size_t>(c)])
-                    normal = normal + crossing_normal(samples.crossings[static_cast<std::size_t>(c)]);
+                    normal = normal + outward_horizontal(samples.crossings[static_cast<std::size_t>(c)], tolerance);
                 alignment += dot(tangent, Vec2{-normal.y, normal.x});
             }
             if (alignment < 0) std::reverse(contour.points.begin(), contour.points.end());

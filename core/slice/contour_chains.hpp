@@ -7,9 +7,14 @@
 // (the normals of up to 64 nodes spread evenly along the chain: every one on
 // a short chain).
 // Chains that enclose no area (a plane touching along a ruling or at a pole)
-// are dropped: those are touches, found by the cells.
+// are dropped: those are touches, found by the cells; so are pieces of a
+// ridge in the plane, traced from both sides (an edge twice over between two
+// points on the plane). Where the surface is horizontal at a crossing (a
+// fillet tangent to the plane) the side comes from just below the plane
+// (material_side.hpp).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -42,6 +47,7 @@ private:
     std::vector<int> fill_;        // scratch: next free entry per node
     std::vector<std::pair<int, int>> edges_;
     std::vector<bool> edge_used_;
+    std::vector<std::array<int, 3>> ridge_;  // scratch: (lower node, higher node, edge)
     std::vector<std::pair<long long, long long>> table_keys_;
     std::vector<int> table_nodes_;
 };

@@ -253,14 +253,18 @@ TEST_P(StlSlicing, TorusSlicesWithinChordErrorPlusTau) {
     expect_slices_like_the_solid(imported, solid, measured_chord_error(read, solid));
 }
 
-// Known to fail today (a core/slice bug, reported to the lead; issue 7 stays
-// open): written with all 17 digits, the torus' top ring of vertices lies
-// within ±2e-15 mm of z = 10 rather than on it, and the slicer turns the ring
-// of on-plane edges into a region — the whole disc r = 20 — instead of the
-// curve touch, even at z = 10 + 1e-10 where the whole mesh is below the plane
-// within the slicer's 1e-9 mm on-plane band. Rounded to float (binary STL,
-// 9-digit ASCII) the ring is exactly at 10 and the touch is right.
-TEST(StlSlicingKnownFailing, DISABLED_TouchRingWithinRoundingOfThePlaneIsATouch) {
+// Written with all 17 digits, the torus' top ring of vertices lies within
+// ±2e-15 mm of z = 10 rather than on it; at z = 10 and at z = 10 + 1e-10
+// (the whole mesh below the plane, within the slicer's 1e-9 mm on-plane
+// band) the section is the curve touch of radius 20. The ring of on-plane
+// edges is traced from both sides (the triangles inside it and outside it):
+// each of its edges twice between the same two on-plane points. Walked as
+// chains, the two copies made either a to-and-fro sliver (dropped: right) or
+// two loops round the ring of one orientation (the disc r = 20: wrong),
+// depending on the order of the edges — which the full-precision x and y
+// changed, not the ±2e-15 in z. The chainer now leaves such doubled edges
+// out as a ridge (a touch).
+TEST(StlSlicingRidges, TouchRingWithinRoundingOfThePlaneIsATouch) {
     const RoundSolid solid = torus();
     const std::vector<Triangle> read = parse_stl(ascii_stl(tessellated(solid), 17), "torus.stl");
     const MeshImport imported = mesh_to_model(read, "torus");
