@@ -284,6 +284,25 @@ struct WireLoop {
     bool outer = false;
 };
 
+// Loop points that lie on the (u, v) box's border in 3D, within `hair` mm,
+// are put exactly on it. The pcurves of one wire meet only within the
+// edges' tolerance: linkrods' fillet under the bar has its edge along the
+// bar's bottom face 7e-9 inside the v_min where the next edge's pcurve ends
+// (the box's border), so the fillet's border row of samples, on that edge
+// and in the plane of the bar's bottom, fell outside the trim and the ring's
+// outer contour broke there. Each point moves to the nearer border of a
+// direction only (on a closed surface both ends of it are the same seam).
+void snap_to_box(const Handle(Geom_Surface)& surface, double u0, double u1, double v0, double v1,
+                 double hair, TrimLoop& points) {
+    for (Vec2& p : points) {
+        const gp_Pnt at = surface->Value(p.x, p.y);
+        const double u = std::abs(p.x - u0) <= std::abs(p.x - u1) ? u0 : u1;
+        const double v = std::abs(p.y - v0) <= std::abs(p.y - v1) ? v0 : v1;
+        if (p.x != u && at.Distance(surface->Value(u, p.y)) <= hair) p.x = u;
+        if (p.y != v && at.Distance(surface->Value(p.x, v)) <= hair) p.y = v;
+    }
+}
+
 // The face's wires as closed (u, v) loops of the original surface.
 std::vector<WireLoop> trace_wires(const TopoDS_Face& face, const Handle(Geom_Surface)& surface,
                                   double chord, const std::string& where) {
@@ -321,7 +340,7 @@ Face convert_face(const TopoDS_Face& face, double chord, const std::string& wher
                   SurfaceExtent extent) {
     Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
     if (surface.IsNull()) throw InputError(where + ": the face has no surface");
-    const std::vector<WireLoop> wires = trace_wires(face, surface, chord, where);
+    std::vector<WireLoop> wires = trace_wires(face, surface, chord, where);
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
     // A loop taken from the 3D edges may reach beyond the pcurves' box (never
@@ -342,6 +361,7 @@ Face convert_face(const TopoDS_Face& face, double chord, const std::string& wher
         if (surface->IsVPeriodic()) v1 = v0 + surface->VPeriod();
         else if (!Precision::IsInfinite(sv0) && !Precision::IsInfinite(sv1)) v0 = sv0, v1 = sv1;
     }
+    for (WireLoop& wire : wires) snap_to_box(surface, u0, u1, v0, v1, chord / 100, wire.points);
     Handle(Geom_BSplineSurface) bspline = to_bspline(surface, u0, u1, v0, v1, chord, where);
     const ParameterMap parameters(surface, bspline, u0, u1, v0, v1);
 

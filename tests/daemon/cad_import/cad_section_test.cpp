@@ -260,12 +260,21 @@ std::vector<Loop> face_loops(const TopoDS_Face& face, double chord) {
 }
 
 // Heights are the model's horizontal-face heights; `only` keeps those listed
-// (empty: all), `except` drops those listed (within 1e-5 mm).
+// (empty: all), `except` drops those listed (within 1e-5 mm). `hair`: how far
+// beside the plane the oracle's two sections are taken. It must exceed the
+// OpenCASCADE tolerances of the edges lying in the plane: within them the
+// section runs along those edges as well (AS1's bolts at z = 30, tolerances
+// up to 2.8e-5 mm: at z ± 1e-6 each bolt's section was its head's annulus,
+// the hole included, on both sides, instead of its shaft's disc below and its
+// head's disc above, so the plate's holes stayed open). Yet a sphere's pole
+// a hair beside the plane must stay a loop narrower than τ (boxed_sphere's,
+// whose edge tolerances are 0.06 mm): 1e-6 unless the case says otherwise.
 struct PlanarCase {
     const char* file;
     double tolerance;
     std::vector<double> except;
     std::vector<double> only;
+    double hair = 1e-6;
 };
 
 void PrintTo(const PlanarCase& c, std::ostream* out) { *out << c.file; }
@@ -305,12 +314,12 @@ TEST_P(CadPlanarSection, PlanarFacesInTheSlicePlaneGiveTheirPlanarRegion) {
     settings.tolerance_mm = c.tolerance;
     settings.layer_height_mm = 0.2;
     const PatchIndex index = PatchIndex::build(imported.model, settings);
-    constexpr double kHair = 1e-6;  // the sections beside the plane: the closure
+    const double hair = c.hair;  // the sections beside the plane: the closure
     for (double z : heights) {
         SCOPED_TRACE("z = " + std::to_string(z));
         std::vector<std::vector<Loop>> pieces;
         for (const TopoDS_Shape& s : solids)
-            for (double at : {z - kHair, z + kHair}) pieces.push_back(occt_section(s, at, c.tolerance / 20));
+            for (double at : {z - hair, z + hair}) pieces.push_back(occt_section(s, at, c.tolerance / 20));
         ClipperLib::Paths faces_in_plane;
         for (const auto& [fz, face] : flat) {
             if (std::abs(fz - z) > 1e-6) continue;
@@ -322,7 +331,7 @@ TEST_P(CadPlanarSection, PlanarFacesInTheSlicePlaneGiveTheirPlanarRegion) {
         const Layer layer = slice_layer(index, z, settings);
         // A loop of the sections beside the plane narrower than τ is a point
         // where the surface touches the plane (boxed_sphere's sphere poles at
-        // z = ±5: a circle of radius √(2R · kHair) ≈ 3 µm): the layer gives a
+        // z = ±5: a circle of radius √(2R · hair) ≈ 3 µm): the layer gives a
         // touch there, not a region.
         std::erase_if(exact, [&](const ClipperLib::Path& loop) {
             const Box2 box = bounds(loop);
@@ -365,29 +374,26 @@ std::string planar_case_name(const ::testing::TestParamInfo<PlanarCase>& test) {
     return name;
 }
 
-// The planar heights that fail today, kept visible (issue 7 stays open):
-// linkrods' top faces at z = 2 (their holes are filled: the holes' walls
-// below the plane give the body loops that cover them) and its step faces at
-// z = 0.474931 and 1.474931 (0.25 mm off); boxed_sphere's face at 3.5
-// (0.0208 mm against τ = 0.02); AS1's plate top at z = 30 (the holes where
-// the rods pass through are missing as loops). At linkrods' z = 2 and AS1's
-// z = 30 the body loops along the edges where a wall meets a face in the
-// plane come out with either orientation (linkrods: the outer walls'
-// loops clockwise like the holes'; AS1: each hole's circle once each way),
-// so under the non-zero rule the holes are filled; the contours are oriented
-// from their crossings' normals (contour_chains.cpp), which along such an
-// edge probably come from the in-plane face and point straight up or down.
-// boxed_sphere's 3.5 passes with the sampler changes being made.
+// The planar height that fails today, kept visible (issue 7 stays open):
+// linkrods' bar top at z = 1.474931. The fillets along the bar's long edges
+// are tangent to its top face along those edges, inside their patches (the
+// fillet's arc peaks between two grid points), and are trimmed right there:
+// no grid point of them lies on or above the plane, so they give no
+// crossing, and each ring's contour ends open at the bar's corners (the
+// slicer drops open contours; 0.25 mm of the outline is missing). What
+// passes now and was failing: linkrods' top faces at z = 2 (the rounded top
+// edges' contours take their side from just below the plane), its bar
+// bottom at z = 0.474931 (the fillets' trim edge pinned to their domain's
+// border at import), boxed_sphere's face at 3.5, and AS1's plate top at
+// z = 30 (the oracle's sections now a hair of 1e-4 beside the plane).
 INSTANTIATE_TEST_SUITE_P(SharedStepModels, CadPlanarSection,
                          ::testing::Values(PlanarCase{"occt_screw.step", 0.02, {}, {}},
-                                           PlanarCase{"occt_linkrods.step", 0.02, {0.474931, 1.474931, 2}, {}},
-                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {3.5}, {}},
-                                           PlanarCase{"pythonocc_as1-oc-214.stp", 0.05, {30}, {}}),
+                                           PlanarCase{"occt_linkrods.step", 0.02, {1.474931}, {}},
+                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {}, {}},
+                                           PlanarCase{"pythonocc_as1-oc-214.stp", 0.05, {}, {}, 1e-4}),
                          planar_case_name);
 INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, CadPlanarSection,
-                         ::testing::Values(PlanarCase{"occt_linkrods.step", 0.02, {}, {0.474931, 1.474931, 2}},
-                                           PlanarCase{"axom_boxed_sphere.step", 0.02, {}, {3.5}},
-                                           PlanarCase{"pythonocc_as1-oc-214.stp", 0.05, {}, {30}}),
+                         ::testing::Values(PlanarCase{"occt_linkrods.step", 0.02, {}, {1.474931}}),
                          planar_case_name);
 
 std::string case_name(const ::testing::TestParamInfo<Case>& test) {
