@@ -236,34 +236,6 @@ void PatchGrid::evaluate_heights(double z_plane, double reach) {
     }
 }
 
-namespace {
-
-template <int kCols>
-Vec3 point_on_row(const Vec4* row, const double* bt, int count, double z) {
-    const int cols = kCols > 0 ? kCols : count;
-    double x = 0, y = 0, w = 0;
-    for (int b = 0; b < cols; ++b) {
-        x = x + row[b].x * bt[b];
-        y = y + row[b].y * bt[b];
-        w = w + row[b].w * bt[b];
-    }
-    return {x / w, y / w, z};
-}
-
-}  // namespace
-
-Vec3 PatchGrid::at(int i, int j) const {
-    const Vec4* row = &partial_[static_cast<std::size_t>(i * cols_)];
-    const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
-    const double z = heights_[static_cast<std::size_t>(i * nt_ + j)];
-    switch (cols_) {
-        case 2: return point_on_row<2>(row, bt, 2, z);
-        case 3: return point_on_row<3>(row, bt, 3, z);
-        case 4: return point_on_row<4>(row, bt, 4, z);
-        default: return point_on_row<0>(row, bt, cols_, z);
-    }
-}
-
 Vec3 patch_point(const BezierPatch& patch, double s, double t) {
     double bs[kMaxDegree + 1], bt[kMaxDegree + 1];
     bernstein(patch.degree_u, s, bs);

@@ -141,7 +141,7 @@ Vec3 crossing_normal(const Crossing& crossing) {
     return outward_normal(*crossing.patch, crossing.s, crossing.t, crossing.reversed);
 }
 
-void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, double& ts,
+inline void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, double& ts,
                            double& tt) const {
     // Through the face's (u, v).
     const ParamRect& whole = tiny_->patch.domain;
@@ -157,7 +157,7 @@ void PatchSampler::start_cell_cache() {
     }
 }
 
-bool PatchSampler::changes_cell(Vec3 p, double height) {
+inline bool PatchSampler::changes_cell(Vec3 p, double height) {
     // The layer's cell grid (cell_grid.hpp, origin 0, cell size τ) marks a
     // cell by the signs of its samples' heights and keeps the first sample
     // nearest the plane: a later sample of the same cell with a sign already
@@ -180,7 +180,7 @@ bool PatchSampler::changes_cell(Vec3 p, double height) {
     return true;
 }
 
-void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
+inline void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
                               double height, bool in_plane, LayerSamples& out) {
     double ts = 0, tt = 0;
     to_tiny(piece, s, t, ts, tt);

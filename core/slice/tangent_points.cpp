@@ -61,7 +61,7 @@ bool refine(const BezierPatch& piece, double z_plane, double sign, Vec2 a, Vec2 
 
 // Whether h[1] is an extremum of three same-signed heights that a parabola
 // through them puts within `reach` of the plane.
-bool worth_refining(double h0, double h1, double h2, double reach) {
+inline bool worth_refining(double h0, double h1, double h2, double reach) {
     if (h1 == 0 || (h0 > 0) != (h1 > 0) || (h2 > 0) != (h1 > 0) || h0 == 0 || h2 == 0) return false;
     if (std::abs(h1) > std::abs(h0) || std::abs(h1) > std::abs(h2)) return false;
     const double curvature = h0 - 2 * h1 + h2;
