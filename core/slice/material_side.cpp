@@ -41,6 +41,12 @@ Vec2 outward_horizontal(const Crossing& crossing, double tolerance) {
     }
     if (best_s == crossing.s && best_t == crossing.t) return horizontal;
     const Vec3 probed = unit_normal(patch, best_s, best_t) * (crossing.reversed ? -1.0 : 1.0);
+    // A probe no steeper than the crossing is no better a witness: the lowest
+    // probe may be the bottom of a valley just under the plane (a torus on the
+    // bed sliced 1e-7 above it: the probe, clamped to the patch border, lands
+    // on the bottom circle, whose horizontal normal is rounding noise; the inner
+    // loop came out counter-clockwise and the disc r = 20 was filled).
+    if (norm(Vec2{probed.x, probed.y}) <= norm(horizontal)) return horizontal;
     return {probed.x, probed.y};
 }
 

@@ -74,7 +74,7 @@ ExactSection polytope_section(const ConvexPolytope& polytope, double z) {
     double area = 0;
     for (std::size_t k = 0; hull.size() >= 3 && k < hull.size(); ++k) area += cross(hull[k], hull[(k + 1) % hull.size()]);
     const bool extreme = std::abs(at - z_min) <= kSame || std::abs(at - z_max) <= kSame;
-    if (area * 0.5 > 1e-9) {
+    if (hull.size() >= 3 && area > 0) {
         if (extreme) throw std::invalid_argument("polytope_section: a face lies in the plane");
         add_nested_regions(section, {polyline_loop(hull)}, side, "polytope");
         return section;

@@ -194,7 +194,7 @@ private:
     }
 
     // A touch or a pinch between two samples: g's maximum just below 0 or its
-    // minimum just above; the extremum is added as a node with g = 0.
+    // minimum just above; the extremum is added as a node (g = 0 when within kZeroG).
     void refine_extrema() {
         const std::size_t n = nodes_.size();
         std::vector<Node> added;
@@ -215,13 +215,17 @@ private:
             for (const Span& span : around) {
                 auto f = [&](double s) { return g_at(span.edge, s); };
                 const double s = extremum(f, span.s0, span.s1, maximum);
-                if (std::abs(f(s)) <= kZeroG) added.push_back({span.edge, s, 0, State::zero});
+                const double g = f(s);
+                // A zero (touch or pinch), or a sign change the samples stepped over:
+                // a region smaller than their spacing, or a gap narrower than it.
+                if (std::abs(g) <= kZeroG) added.push_back({span.edge, s, 0, State::zero});
+                else if ((g > 0) == maximum) added.push_back({span.edge, s, g, state_of(g, false)});
             }
         }
         for (const Node& a : added) {
             auto same = [&](const Node& b) { return b.edge == a.edge && std::abs(b.s - a.s) < 1e-12; };
             if (std::none_of(nodes_.begin(), nodes_.end(), same)) nodes_.push_back(a);
-            else std::find_if(nodes_.begin(), nodes_.end(), same)->state = State::zero;
+            else *std::find_if(nodes_.begin(), nodes_.end(), same) = a;
         }
         std::sort(nodes_.begin(), nodes_.end(),
                   [](const Node& a, const Node& b) { return a.edge != b.edge ? a.edge < b.edge : a.s < b.s; });
@@ -246,14 +250,14 @@ private:
         if (node.state == State::zero) return {node.edge, node.s};
         const Node& prev = nodes_[(i + nodes_.size() - 1) % nodes_.size()];
         const std::size_t edge = prev.edge;
-        const double b = prev.edge == node.edge ? node.s : 1;
+        const double b = prev.edge == node.edge && node.s > prev.s ? node.s : 1;
         return {edge, root([&](double s) { return g_at(edge, s); }, prev.s, b)};
     }
     std::pair<std::size_t, double> end_of(std::size_t i) const {
         const Node& node = nodes_[i];
         if (node.state == State::zero) return {node.edge, node.s};
         const Node& next = nodes_[(i + 1) % nodes_.size()];
-        const double b = next.edge == node.edge ? next.s : 1;
+        const double b = next.edge == node.edge && next.s > node.s ? next.s : 1;
         return {node.edge, root([&](double s) { return g_at(node.edge, s); }, node.s, b)};
     }
 

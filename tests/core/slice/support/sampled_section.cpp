@@ -77,17 +77,27 @@ Thinness thinness_of(const ExactLoop& loop, MaterialSide side) {
     thin.feature.side = side;
     thin.feature.points = {c};
     thin.thickness = from_centre;
-    if (from_centre > 1.0 || v.size() < 2) return thin;  // never thinner than any τ a test uses
-    // The two farthest vertices span the segment an elongated sliver shrinks to.
-    std::size_t ia = 0, ib = 1;
-    for (std::size_t i = 0; i < v.size(); ++i)
-        for (std::size_t j = i + 1; j < v.size(); ++j)
-            if (distance(v[i], v[j]) > distance(v[ia], v[ib])) ia = i, ib = j;
+    if (v.size() < 2) return thin;
+    // An elongated sliver shrinks to the segment along its principal axis,
+    // between its extreme vertices; a blob within 0.05 mm of its centre stays a
+    // point (it is within every τ the tests use of its centre and of that segment).
+    double sxx = 0, sxy = 0, syy = 0;
+    for (Vec2 p : v) {
+        const Vec2 d = p - c;
+        sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
+    }
+    const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    const Vec2 axis{std::cos(angle), std::sin(angle)};
+    Vec2 a = c, b = c;
+    for (Vec2 p : v) {
+        if (dot(p - c, axis) < dot(a - c, axis)) a = p;
+        if (dot(p - c, axis) > dot(b - c, axis)) b = p;
+    }
     double from_segment = 0;
-    for (Vec2 p : v) from_segment = std::max(from_segment, segment_distance(p, v[ia], v[ib]));
-    if (from_segment < 0.5 * from_centre) {
+    for (Vec2 p : v) from_segment = std::max(from_segment, segment_distance(p, a, b));
+    if (from_centre > 0.05 && from_segment < 0.25 * from_centre) {
         thin.feature.type = TouchType::line;
-        thin.feature.points = {v[ia], v[ib]};
+        thin.feature.points = {a, b};
         thin.thickness = from_segment;
     }
     return thin;
