@@ -45,10 +45,29 @@ void bernstein_derivative(int degree, double x, double* out) {
 
 constexpr int max_root_iterations = 60;
 
+// bernstein() for a degree known at compile time (kDegree > 0) or not (0).
+template <int kDegree>
+void bernstein_of(int count_degree, double x, double* out) {
+    const int degree = kDegree > 0 ? kDegree : count_degree;
+    out[0] = 1;
+    double y = 1 - x;
+    for (int k = 1; k <= degree; ++k) {
+        double saved = 0;
+        for (int i = 0; i < k; ++i) {
+            double value = out[i];
+            out[i] = saved + y * value;
+            saved = x * value;
+        }
+        out[k] = saved;
+    }
+}
+
 // Value and derivative of the Bernstein polynomial g[0..degree] at x, and
 // the value of w[0..degree] (de Casteljau, both in one pass).
-void bernstein_values(const double* g, const double* w, int degree, double x, double& value,
+template <int kDegree>
+void bernstein_values(const double* g, const double* w, int count_degree, double x, double& value,
                       double& slope, double& weight) {
+    const int degree = kDegree > 0 ? kDegree : count_degree;
     if (degree == 0) {
         value = g[0];
         slope = 0;
@@ -76,6 +95,7 @@ void bernstein_values(const double* g, const double* w, int degree, double x, do
 // h0 and at x1 that of h1 (opposite, or one is 0): Newton's method from the
 // secant guess, kept inside the shrinking bracket, until |z/w − z_plane| is
 // below 1e-13 mm (or rounding's floor at that height).
+template <int kDegree>
 double bracketed_root(const double* g, const double* w, int degree, double z_plane, double x0,
                       double h0, double x1, double h1) {
     if (h0 == 0) return x0;
@@ -86,7 +106,7 @@ double bracketed_root(const double* g, const double* w, int degree, double z_pla
     double x = x0 + (x1 - x0) * h0 / (h0 - h1);
     for (int k = 0; k < max_root_iterations; ++k) {
         double value = 0, slope = 0, weight = 0;
-        bernstein_values(g, w, degree, x, value, slope, weight);
+        bernstein_values<kDegree>(g, w, degree, x, value, slope, weight);
         if (std::abs(value) <= accuracy * std::abs(weight)) return x;
         if ((value < 0) == lo_negative) lo = x;
         else hi = x;
@@ -95,6 +115,26 @@ double bracketed_root(const double* g, const double* w, int degree, double z_pla
         if (hi - lo <= 1e-15) return next;
         x = next;
     }
+    return x;
+}
+
+// The crossing of the plane by the curve with coefficients curve[0 … degree]
+// between x0 and x1: its parameter and point.
+template <int kDegree>
+double curve_crossing(const Vec4* curve, int count_degree, double z_plane, double x0, double h0,
+                      double x1, double h1, Vec3& point) {
+    const int degree = kDegree > 0 ? kDegree : count_degree;
+    double g[kMaxDegree + 1], w[kMaxDegree + 1];
+    for (int k = 0; k <= degree; ++k) {
+        g[k] = curve[k].z - z_plane * curve[k].w;
+        w[k] = curve[k].w;
+    }
+    const double x = bracketed_root<kDegree>(g, w, degree, z_plane, x0, h0, x1, h1);
+    double basis[kMaxDegree + 1];
+    bernstein_of<kDegree>(degree, x, basis);
+    Vec4 h{0, 0, 0, 0};
+    for (int k = 0; k <= degree; ++k) h = h + curve[k] * basis[k];
+    point = h.project();
     return x;
 }
 
@@ -343,18 +383,14 @@ void PatchGrid::edge_crossing(int i, int j, bool along_t, double z_plane, double
     const int degree = along_t ? patch_->degree_v : patch_->degree_u;
     const int steps = along_t ? nt_ - 1 : ns_ - 1;
     const int k0 = along_t ? j : i;
-    double g[kMaxDegree + 1], w[kMaxDegree + 1];
-    for (int k = 0; k <= degree; ++k) {
-        g[k] = curve[k].z - z_plane * curve[k].w;
-        w[k] = curve[k].w;
-    }
     const double x0 = static_cast<double>(k0) / steps, x1 = static_cast<double>(k0 + 1) / steps;
-    const double x = bracketed_root(g, w, degree, z_plane, x0, h0, x1, h1);
-    double basis[kMaxDegree + 1];
-    bernstein(degree, x, basis);
-    Vec4 h{0, 0, 0, 0};
-    for (int k = 0; k <= degree; ++k) h = h + curve[k] * basis[k];
-    point = h.project();
+    double x = 0;
+    switch (degree) {  // the common degrees with loops of known length (the same sums)
+        case 1: x = curve_crossing<1>(curve, 1, z_plane, x0, h0, x1, h1, point); break;
+        case 2: x = curve_crossing<2>(curve, 2, z_plane, x0, h0, x1, h1, point); break;
+        case 3: x = curve_crossing<3>(curve, 3, z_plane, x0, h0, x1, h1, point); break;
+        default: x = curve_crossing<0>(curve, degree, z_plane, x0, h0, x1, h1, point); break;
+    }
     s = along_t ? static_cast<double>(i) / (ns_ - 1) : x;
     t = along_t ? x : static_cast<double>(j) / (nt_ - 1);
 }

@@ -7,7 +7,6 @@
 
 #include "core/nurbs/bezier_eval.hpp"
 #include "core/nurbs/knot_vector.hpp"
-#include "core/nurbs/patch_bounds.hpp"
 #include "core/slice/cell_grid.hpp"
 #include "core/slice/patch_halving.hpp"
 #include "core/slice/tangent_points.hpp"
@@ -26,27 +25,47 @@ double snap(double height) { return std::abs(height) <= on_plane_epsilon_mm ? 0.
 
 }  // namespace
 
-void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt) {
-    double w_min = std::numeric_limits<double>::infinity(), w_max = 0;
-    for (const Vec4& p : patch.control_points) {
-        w_min = std::min(w_min, p.w);
-        w_max = std::max(w_max, p.w);
-    }
-    double ratio = (w_max / w_min) * (w_max / w_min);
-    // The net projected once, into plain doubles (an array of Vec3 would be
-    // zero-filled, all 26 x 26 of it, on every call).
-    double net[3 * (kMaxDegree + 1) * (kMaxDegree + 1)];
-    const int rows = patch.rows(), cols = patch.cols();
-    for (int i = 0; i < rows; ++i)
-        for (int j = 0; j < cols; ++j) {
-            const Vec3 p = patch.cp(i, j).project();
-            double* out = &net[3 * (i * cols + j)];
+namespace {
+
+// A patch's control points projected once, into plain doubles (an array of
+// Vec3 would be zero-filled, all 26 x 26 of it, on every piece), with the
+// weights' and heights' ranges: what the piece's bounds and its grid
+// resolution are read from.
+struct ProjectedNet {
+    double xyz[3 * (kMaxDegree + 1) * (kMaxDegree + 1)];
+    int rows = 0, cols = 0, degree_u = 0, degree_v = 0;
+    double w_min = 0, w_max = 0, z_min = 0, z_max = 0;
+};
+
+void project_net(const BezierPatch& patch, ProjectedNet& net) {
+    net.rows = patch.rows();
+    net.cols = patch.cols();
+    net.degree_u = patch.degree_u;
+    net.degree_v = patch.degree_v;
+    net.w_min = std::numeric_limits<double>::infinity();
+    net.w_max = 0;
+    net.z_min = std::numeric_limits<double>::infinity();
+    net.z_max = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < net.rows; ++i)
+        for (int j = 0; j < net.cols; ++j) {
+            const Vec4& h = patch.cp(i, j);
+            net.w_min = std::min(net.w_min, h.w);
+            net.w_max = std::max(net.w_max, h.w);
+            const Vec3 p = h.project();
+            double* out = &net.xyz[3 * (i * net.cols + j)];
             out[0] = p.x;
             out[1] = p.y;
             out[2] = p.z;
+            net.z_min = std::min(net.z_min, p.z);
+            net.z_max = std::max(net.z_max, p.z);
         }
+}
+
+void resolution_of(const ProjectedNet& net, double spacing, int& ns, int& nt) {
+    const double ratio = (net.w_max / net.w_min) * (net.w_max / net.w_min);
+    const int rows = net.rows, cols = net.cols;
     auto at = [&](int i, int j) {
-        const double* p = &net[3 * (i * cols + j)];
+        const double* p = &net.xyz[3 * (i * cols + j)];
         return Vec3{p[0], p[1], p[2]};
     };
     double speed_s = 0, speed_t = 0;  // squared, then the bound
@@ -62,14 +81,22 @@ void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt)
                 speed_t = std::max(speed_t, dot(d, d));
             }
         }
-    speed_s = std::sqrt(speed_s) * patch.degree_u * ratio;
-    speed_t = std::sqrt(speed_t) * patch.degree_v * ratio;
+    speed_s = std::sqrt(speed_s) * net.degree_u * ratio;
+    speed_t = std::sqrt(speed_t) * net.degree_v * ratio;
     auto count = [&](double speed) {
         double n = std::ceil(speed / spacing);
         return static_cast<int>(std::clamp(n, 1.0, 1e6)) + 1;
     };
     ns = count(speed_s);
     nt = count(speed_t);
+}
+
+}  // namespace
+
+void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt) {
+    ProjectedNet net;
+    project_net(patch, net);
+    resolution_of(net, spacing, ns, nt);
 }
 
 bool PatchSampler::kept(const BezierPatch& piece, double s, double t) const {
@@ -89,13 +116,14 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
     if (pool_.empty()) pool_.resize(2);
     pool_[top++] = tiny.patch;
     depth_.assign(1, 0);
+    ProjectedNet net;  // the current piece's
     while (top > 0) {
         std::swap(piece_, pool_[--top]);
         const BezierPatch& piece = piece_;
         int level = depth_.back();
         depth_.pop_back();
-        Box3 box = control_bounds(piece);
-        double low = box.min.z - z_, high = box.max.z - z_;
+        project_net(piece, net);
+        double low = net.z_min - z_, high = net.z_max - z_;
         if (low > tau_ || high < -tau_) continue;
         if (std::abs(low) <= on_plane_epsilon_mm && std::abs(high) <= on_plane_epsilon_mm) {
             add_footprint(piece, out);
@@ -108,7 +136,7 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
             continue;
         }
         int ns = 0, nt = 0;
-        grid_resolution(piece, spacing_factor * tau_, ns, nt);
+        resolution_of(net, spacing_factor * tau_, ns, nt);
         if (std::max(ns, nt) > max_piece_grid && level < max_split_depth) {
             if (pool_.size() < top + 2) pool_.resize(top + 2);
             halve_into(piece, ns >= nt, pool_[top], pool_[top + 1]);
