@@ -229,13 +229,17 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
                                           contour.points.end());
             continue;
         }
-        if (contour.closed) {
+        // Open ones too: one that ends on a face in the plane is closed along
+        // the face's edge (planar_closure.hpp), and keeps this direction.
+        {
             double alignment = 0;
             std::size_t n = chain.nodes.size();
             std::size_t count = std::min(n, orientation_nodes);
             for (std::size_t k = 0; k < count; ++k) {
                 std::size_t i = k * n / count;
-                Vec2 tangent = contour.points[(i + 1) % n] - contour.points[(i + n - 1) % n];
+                const std::size_t next = contour.closed ? (i + 1) % n : std::min(i + 1, n - 1);
+                const std::size_t previous = contour.closed ? (i + n - 1) % n : (i > 0 ? i - 1 : 0);
+                Vec2 tangent = contour.points[next] - contour.points[previous];
                 // The sum of the horizontal outward normals of the node's crossings.
                 Vec2 normal{0, 0};
                 for (int c = node_first_crossing_[static_cast<std::size_t>(chain.nodes[i])]; c >= 0;

@@ -2,8 +2,8 @@
 // the true intersection): the crossings of one body are merged where they
 // coincide (a crossing on a border shared by two patches or faces is found
 // by both), joined along the sampler's links into chains, open ends closer
-// than τ are bridged (gaps between faces), and every closed chain is
-// oriented from the outward normals so that the material is on its left
+// than τ are bridged (gaps between faces), and every chain (open ones too)
+// is oriented from the outward normals so that the material is on its left
 // (the normals of up to 64 nodes spread evenly along the chain: every one on
 // a short chain).
 // Chains that enclose no area (a plane touching along a ruling or at a pole)

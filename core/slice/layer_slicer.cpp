@@ -16,6 +16,7 @@
 #include "core/slice/layer_samples.hpp"
 #include "core/slice/patch_sampler.hpp"
 #include "core/slice/planar_cells.hpp"
+#include "core/slice/planar_closure.hpp"
 #include "core/slice/planar_outline.hpp"
 #include "core/slice/region_union.hpp"
 #include "core/slice/separation.hpp"
@@ -38,8 +39,9 @@ struct LayerSlicer::Engine {
     // plane; `faces` receives each whole in-plane face's outline rings.
     std::vector<Ring> planar_outlines(const Model& model, double z, double tau,
                                       std::vector<std::vector<Ring>>& faces);
-    void slice_body(int body, double z, Layer& layer, std::vector<Ring>& loops,
+    void slice_body(int body, Layer& layer, std::vector<Ring>& loops,
                     std::vector<std::pair<int, Ring>>& body_loops,
+                    std::vector<std::pair<int, Ring>>& open_chains,
                     std::vector<std::pair<int, Touch>>& touches, SliceDiagnostics* diagnostics);
 };
 
@@ -61,8 +63,9 @@ void check_same_tolerance(const PatchIndex& index, const SliceSettings& settings
 
 }  // namespace
 
-void LayerSlicer::Engine::slice_body(int body, double z, Layer& layer, std::vector<Ring>& loops,
+void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& loops,
                                      std::vector<std::pair<int, Ring>>& body_loops,
+                                     std::vector<std::pair<int, Ring>>& open_chains,
                                      std::vector<std::pair<int, Touch>>& touches,
                                      SliceDiagnostics* diagnostics) {
     const double tau = settings.tolerance_mm;
@@ -94,17 +97,13 @@ void LayerSlicer::Engine::slice_body(int body, double z, Layer& layer, std::vect
                 grid.cells()[static_cast<std::size_t>(cell)].state = CellState::repaired_exterior;
         }
     }
-    const std::string& name = index->model().bodies[static_cast<std::size_t>(body)].name;
-    bool warned = false;
     for (const Contour& contour : contours) {
         FittedContour fit = fit_contour(contour.points, contour.closed, tau);
         if (contour.closed) {
             loops.push_back(fit.polyline);
             body_loops.emplace_back(body, fit.polyline);
-        } else if (!warned) {
-            layer.warnings.push_back("body '" + name + "' is not closed at z=" + format_z(z) +
-                                     ": open contour");
-            warned = true;
+        } else {
+            open_chains.emplace_back(body, fit.polyline);  // closed along a face in the plane, or warned
         }
         layer.curves.push_back(std::move(fit.curve));
     }
@@ -164,11 +163,22 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     }
     std::vector<Ring> loops;
     std::vector<std::pair<int, Ring>> body_loops;
+    std::vector<std::pair<int, Ring>> open_chains;
     std::vector<std::pair<int, Touch>> touches;
-    for (int body : bodies) slice_body(body, z, layer, loops, body_loops, touches, diagnostics);
+    for (int body : bodies) slice_body(body, layer, loops, body_loops, open_chains, touches, diagnostics);
 
     std::vector<std::vector<Ring>> planar_faces;
     std::vector<Ring> planar = planar_outlines(model, z, tau, planar_faces);
+    std::set<int> warned;
+    for (const auto& [body, chain] : open_chains) {
+        if (auto closed = close_along_planar_face(chain, planar_faces, tau)) {
+            loops.push_back(*closed);
+            body_loops.emplace_back(body, std::move(*closed));
+        } else if (warned.insert(body).second) {
+            layer.warnings.push_back("body '" + model.bodies[static_cast<std::size_t>(body)].name +
+                                     "' is not closed at z=" + format_z(z) + ": open contour");
+        }
+    }
     // Holes thinner than τ/10 are gaps between faces, bridged (issue 3).
     layer.regions = union_regions(loops, planar, planar_faces, tau / 10);
     // A touch strictly inside another body's material is inside the union: not a touch.

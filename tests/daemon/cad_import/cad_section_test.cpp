@@ -374,26 +374,22 @@ std::string planar_case_name(const ::testing::TestParamInfo<PlanarCase>& test) {
     return name;
 }
 
-// The planar height that fails today, kept visible (issue 7 stays open):
-// linkrods' bar top at z = 1.474931. The fillets along the bar's long edges
-// are tangent to its top face along those edges, inside their patches (the
-// fillet's arc peaks between two grid points), and are trimmed right there:
-// no grid point of them lies on or above the plane, so they give no
-// crossing, and each ring's contour ends open at the bar's corners (the
-// slicer drops open contours; 0.25 mm of the outline is missing). What
-// passes now and was failing: linkrods' top faces at z = 2 (the rounded top
-// edges' contours take their side from just below the plane), its bar
-// bottom at z = 0.474931 (the fillets' trim edge pinned to their domain's
-// border at import), boxed_sphere's face at 3.5, and AS1's plate top at
-// z = 30 (the oracle's sections now a hair of 1e-4 beside the plane).
+// Every horizontal-face height of the four models (up to six each). They
+// used to fail (issue 7): linkrods' top faces at z = 2 (the rounded top
+// edges' contours, along which the normals point straight up, came out
+// clockwise and the union filled the holes: their side now comes from just
+// below the plane), its bar bottom at z = 0.474931 (the fillets' trim edge
+// ran 7e-9 inside their domain's border: pinned to it at import) and bar top
+// at z = 1.474931 (the fillets along the bar are tangent to its top inside
+// their patches and give no crossing: the rings' contours, open at the bar's
+// corners, are closed along the bar top's edge), boxed_sphere's face at 3.5,
+// and AS1's plate top at z = 30 (the oracle's sections now a hair of 1e-4
+// beside the plane; Lamina's answer was right).
 INSTANTIATE_TEST_SUITE_P(SharedStepModels, CadPlanarSection,
                          ::testing::Values(PlanarCase{"occt_screw.step", 0.02, {}, {}},
-                                           PlanarCase{"occt_linkrods.step", 0.02, {1.474931}, {}},
+                                           PlanarCase{"occt_linkrods.step", 0.02, {}, {}},
                                            PlanarCase{"axom_boxed_sphere.step", 0.02, {}, {}},
                                            PlanarCase{"pythonocc_as1-oc-214.stp", 0.05, {}, {}, 1e-4}),
-                         planar_case_name);
-INSTANTIATE_TEST_SUITE_P(DISABLED_KnownFailing, CadPlanarSection,
-                         ::testing::Values(PlanarCase{"occt_linkrods.step", 0.02, {}, {1.474931}}),
                          planar_case_name);
 
 std::string case_name(const ::testing::TestParamInfo<Case>& test) {
