@@ -42,7 +42,8 @@ struct LayerSlicer::Engine {
     void slice_body(int body, Layer& layer, std::vector<Ring>& loops,
                     std::vector<std::pair<int, Ring>>& body_loops,
                     std::vector<std::pair<int, Ring>>& open_chains,
-                    std::vector<std::pair<int, Touch>>& touches, SliceDiagnostics* diagnostics);
+                    std::vector<std::pair<int, Touch>>& touches,
+                    std::vector<std::pair<int, Touch>>& speck_touches, SliceDiagnostics* diagnostics);
 };
 
 namespace {
@@ -61,12 +62,36 @@ void check_same_tolerance(const PatchIndex& index, const SliceSettings& settings
                          format_z(index.settings().tolerance_mm) + " mm; rebuild the index");
 }
 
+// A closed contour within τ/2 of its centre: the plane a hair inside an apex
+// or a pole, a region or hole below the resolution. Its cells are left to say
+// what it is (a touch), as a crossing they gave nothing, and the union drops
+// such a loop for want of area or bridges such a hole.
+bool below_resolution(const Contour& contour, double tau, Vec2& centre) {
+    if (!contour.closed || contour.points.empty()) return false;
+    Vec2 sum{0, 0};
+    for (Vec2 p : contour.points) sum = sum + p;
+    centre = sum / static_cast<double>(contour.points.size());
+    return std::all_of(contour.points.begin(), contour.points.end(),
+                       [&](Vec2 p) { return distance(p, centre) <= tau / 2; });
+}
+
+// Whether any ring of the regions passes within `reach` of p.
+bool ring_near(const std::vector<Region>& regions, Vec2 p, double reach) {
+    auto near = [&](const Ring& ring) {
+        return std::any_of(ring.begin(), ring.end(), [&](Vec2 q) { return distance(p, q) <= reach; });
+    };
+    return std::any_of(regions.begin(), regions.end(), [&](const Region& r) {
+        return near(r.outer) || std::any_of(r.holes.begin(), r.holes.end(), near);
+    });
+}
+
 }  // namespace
 
 void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& loops,
                                      std::vector<std::pair<int, Ring>>& body_loops,
                                      std::vector<std::pair<int, Ring>>& open_chains,
                                      std::vector<std::pair<int, Touch>>& touches,
+                                     std::vector<std::pair<int, Touch>>& speck_touches,
                                      SliceDiagnostics* diagnostics) {
     const double tau = settings.tolerance_mm;
     std::vector<Contour> contours = chainer.build(samples, body, tau);
@@ -76,9 +101,16 @@ void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& 
         if (s.body == body)
             grid.add_sample(s.position.xy(), s.height, tau, static_cast<int>(i), s.in_plane);
     }
-    for (const Contour& contour : contours)
+    std::vector<Vec2> specks;  // centres of the contours below the resolution
+    for (const Contour& contour : contours) {
+        Vec2 centre;
+        if (below_resolution(contour, tau, centre)) {
+            specks.push_back(centre);
+            continue;
+        }
         for (const Vec2& p : contour.points)
             if (Cell* cell = grid.find(grid.ix_of(p.x), grid.iy_of(p.y))) cell->crossing = true;
+    }
     grid.classify_voxels();
     fill_gaps(grid);
     std::vector<CellComponent> components = separate_components(grid);
@@ -90,8 +122,14 @@ void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& 
                 grid.cells()[static_cast<std::size_t>(cell)].state = CellState::boundary;
         } else if (component.kind == ContactKind::touch_above ||
                    component.kind == ContactKind::touch_below) {
-            if (auto touch = build_touch(grid, component, samples.samples, tau))
-                touches.emplace_back(body, std::move(*touch));
+            if (auto touch = build_touch(grid, component, samples.samples, tau)) {
+                // Where a speck's loop survives the union, it is the answer, not the touch.
+                const bool speck = !touch->points.empty() &&
+                                   std::any_of(specks.begin(), specks.end(), [&](Vec2 c) {
+                                       return distance(c, touch->points[0]) <= tau;
+                                   });
+                (speck ? speck_touches : touches).emplace_back(body, std::move(*touch));
+            }
         } else {
             for (int cell : component.cells)
                 grid.cells()[static_cast<std::size_t>(cell)].state = CellState::repaired_exterior;
@@ -164,8 +202,9 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     std::vector<Ring> loops;
     std::vector<std::pair<int, Ring>> body_loops;
     std::vector<std::pair<int, Ring>> open_chains;
-    std::vector<std::pair<int, Touch>> touches;
-    for (int body : bodies) slice_body(body, layer, loops, body_loops, open_chains, touches, diagnostics);
+    std::vector<std::pair<int, Touch>> touches, speck_touches;
+    for (int body : bodies)
+        slice_body(body, layer, loops, body_loops, open_chains, touches, speck_touches, diagnostics);
 
     std::vector<std::vector<Ring>> planar_faces;
     std::vector<Ring> planar = planar_outlines(model, z, tau, planar_faces);
@@ -181,6 +220,9 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     }
     // Holes thinner than τ/10 are gaps between faces, bridged (issue 3).
     layer.regions = union_regions(loops, planar, planar_faces, tau / 10);
+    // A speck whose loop the union dropped (or whose hole it bridged) is its touch.
+    for (auto& [body, touch] : speck_touches)
+        if (!ring_near(layer.regions, touch.points[0], tau)) touches.emplace_back(body, std::move(touch));
     // A touch strictly inside another body's material is inside the union: not a touch.
     for (auto& [body, touch] : touches) {
         bool inside_other = std::all_of(touch.points.begin(), touch.points.end(), [&](Vec2 p) {

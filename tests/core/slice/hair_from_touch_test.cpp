@@ -5,8 +5,9 @@
 // of exact_sections.hpp (solids upright) and tilted_solids.hpp (poles off the
 // vertical). The heights of special_cases_test (exactly at a touch, 1e-3 away)
 // never came this close: at 1e-7 above the bed the torus lying flat had its
-// whole disc r = 20 filled (its inner loop counter-clockwise), and the tilted
-// sphere and torus lost their point touches at 1e-7 (τ = 0.02) and 1e-5 (τ = 0.1).
+// whole disc r = 20 filled (its inner loop counter-clockwise), the tilted
+// sphere and torus lost their point touches at 1e-7 (τ = 0.02) and 1e-5
+// (τ = 0.1), and the hollow sphere the touches of its void's poles.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -105,20 +106,22 @@ TEST(HairFromTouch, UprightSolidsKeepTheirPointTouchesJustInside) {
     expect_exact({"hollow_sphere", 40 - 1e-7, 0.02});
 }
 
-// Still failing: 1e-7 below the cone's apex the chainer keeps a closed contour
-// of radius ~7e-8 (area 2.5e-14: above contour_chains' degenerate test, area ≤
-// 1e-9 mm × length), so its cells count as a crossing (layer_slicer.cpp
-// slice_body: component.has_crossing → mark_crossing_boundary, never
-// build_touch), and then the union drops the loop for want of area
-// (region_union): neither the region nor the apex's point touch is reported.
-// The void of the hollow sphere 1e-7 inside its poles the same way: its hole
-// of radius 1.7e-3 is bridged as thinner than τ/10 (layer_slicer.cpp,
-// union_regions(…, tau / 10)) and no point touch replaces it.
-TEST(HairFromTouch, DISABLED_ApexAndVoidPolesKeepTheirPointTouchesJustInside) {
-    expect_exact({"cone", 30 - 1e-7, 0.02});
+TEST(HairFromTouch, VoidPolesOfAHollowSphereKeepTheirPointTouchesJustInside) {
+    // The void's hole, r = 1.7e-3, is bridged by the union as thinner than
+    // τ/10; its contour was a crossing to the cells, so no touch replaced it.
     expect_exact({"hollow_sphere", 5 + 1e-7, 0.02});
     expect_exact({"hollow_sphere", 35 - 1e-7, 0.02});
 }
+
+// Still failing: 1e-7 below the cone's apex its section, a disc r = 7e-8, is
+// dropped by the union, and the apex's four cells (the apex is a grid corner)
+// are STRONG with no WEAK cell around — all the cone within τ of the plane lies
+// in them — and samples strictly on both sides (the apex 1e-7 above, the rest
+// below), so separation.cpp (the perpendicular rule at the end of
+// separate_components) keeps them perpendicular, layer_slicer.cpp marks them
+// repaired_exterior, and no point touch is reported. Exactly at the apex its
+// samples lie on the plane and the same rule makes it a touch.
+TEST(HairFromTouch, DISABLED_ConeApexKeepsItsPointTouchJustInside) { expect_exact({"cone", 30 - 1e-7, 0.02}); }
 
 }  // namespace
 }  // namespace lamina::testing
