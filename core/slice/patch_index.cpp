@@ -31,14 +31,15 @@ bool box_contains(const Box3& outer, const Box3& inner) {
     return outer.contains(inner.min) && outer.contains(inner.max);
 }
 
-// Visits every tiny patch of the pieces, depth first.
+// Visits every tiny patch of the pieces, depth first, while `visit` returns
+// true.
 template <typename Visit>
 void subdivide_all(std::vector<PatchPiece> stack, const SliceSettings& settings, Visit&& visit) {
     while (!stack.empty()) {
         PatchPiece piece = std::move(stack.back());
         stack.pop_back();
         if (is_tiny(piece, settings)) {
-            visit(std::move(piece));
+            if (!visit(std::move(piece))) return;
             continue;
         }
         auto halves = halve(piece, settings);
@@ -98,15 +99,18 @@ PatchIndex PatchIndex::build(const Model& model, const SliceSettings& settings) 
     return index;
 }
 
-std::size_t PatchIndex::tiny_patch_count() const {
+std::size_t PatchIndex::tiny_patch_count(std::size_t limit) const {
     std::size_t count = 0;
-    subdivide_all(roots_, settings_, [&count](PatchPiece&&) { ++count; });
+    subdivide_all(roots_, settings_, [&count, limit](PatchPiece&&) { return ++count < limit; });
     return count;
 }
 
 std::vector<TinyPatch> PatchIndex::all_tiny_patches() const {
     std::vector<TinyPatch> all;
-    subdivide_all(roots_, settings_, [&all](PatchPiece&& piece) { all.push_back(to_tiny(std::move(piece))); });
+    subdivide_all(roots_, settings_, [&all](PatchPiece&& piece) {
+        all.push_back(to_tiny(std::move(piece)));
+        return true;
+    });
     return all;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -36,8 +37,11 @@ public:
 
     std::size_t bezier_patch_count() const { return roots_.size(); }
     // Subdivides the whole model to count (nothing is kept): as costly as
-    // slicing every layer's share of the subdivision; for reports.
-    std::size_t tiny_patch_count() const;
+    // slicing every layer's share of the subdivision; for reports. Stops at
+    // `limit` (a model metres tall has billions: reports say "at least").
+    std::size_t tiny_patch_count(std::size_t limit = std::numeric_limits<std::size_t>::max()) const;
+    // Where `lamina inspect` and `model.inspect` stop counting (a few seconds).
+    static constexpr std::size_t count_limit_for_reports = 2'000'000;
     // Every tiny patch of the model (subdivides everything; for tests).
     std::vector<TinyPatch> all_tiny_patches() const;
     // The union of every tiny patch's control box (found by branch and bound:

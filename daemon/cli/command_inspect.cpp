@@ -70,7 +70,7 @@ Inspection inspect(const std::string& path, const SliceSettings& settings) {
     const PatchIndex index = PatchIndex::build(result.model, settings);
     result.index_build_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    result.tiny_patches = index.tiny_patch_count();
+    result.tiny_patches = index.tiny_patch_count(PatchIndex::count_limit_for_reports);
     result.index_bounds = index.bounds();
     return result;
 }
@@ -117,7 +117,9 @@ void print_text(const Inspection& in, std::ostream& out) {
     out << "bounds (patch index): " << range_text(in.index_bounds) << "\n";
     out << "Bezier patches: " << in.bezier_patches << "\n";
     out << "tiny patches at tolerance " << number(in.settings.tolerance_mm) << " mm, layer height "
-        << number(in.settings.layer_height_mm) << " mm: " << in.tiny_patches << " (index built in "
+        << number(in.settings.layer_height_mm) << " mm: "
+        << (in.tiny_patches >= PatchIndex::count_limit_for_reports ? "at least " : "") << in.tiny_patches
+        << " (index built in "
         << std::fixed << std::setprecision(1) << in.index_build_ms << std::defaultfloat << " ms)\n";
     if (in.warnings.empty()) out << "warnings: none\n";
     for (const ModelWarning& w : in.warnings) out << "warning: " << w.message << "\n";
@@ -154,6 +156,7 @@ nlohmann::json to_json(const Inspection& in) {
             {"index_bounds", box_json(in.index_bounds)},
             {"bezier_patches", in.bezier_patches},
             {"tiny_patches", in.tiny_patches},
+            {"tiny_patches_counted_all", in.tiny_patches < PatchIndex::count_limit_for_reports},
             {"index_build_ms", in.index_build_ms},
             {"warnings", warnings}};
 }

@@ -56,6 +56,7 @@ private:
     rpc::json job_status() const;
     rpc::json start_job(const rpc::Params& params);
     void slice_layer_for_request(std::size_t index, bool svg, control::Responder respond);
+    void inspect_model_for_request(const std::string& path, double tolerance, control::Responder respond);
 
     asio::io_context& io_;
     DaemonOptions options_;

@@ -1,4 +1,5 @@
-// files.* and model.inspect — the models folder. Event-loop thread.
+// files.* and model.inspect — the models folder. Event-loop thread (model.inspect
+// loads and counts on a helper thread).
 #include "daemon/laminad/daemon.hpp"
 
 #include "core/error.hpp"
@@ -8,6 +9,34 @@
 namespace lamina {
 
 using rpc::json;
+
+void Daemon::inspect_model_for_request(const std::string& path, double tolerance, control::Responder respond) {
+    helpers_.emplace_back([this, path, tolerance, respond](std::stop_token) {
+        json result;
+        try {
+            std::vector<std::string> warnings;
+            Model model = load_model_file(path, &warnings, ModelLoadOptions{tolerance});
+            SliceSettings settings;
+            settings.tolerance_mm = tolerance;
+            PatchIndex index = PatchIndex::build(model, settings);
+            json bodies = json::array();
+            for (const Body& b : model.bodies) bodies.push_back({{"name", b.name}, {"faces", b.faces.size()}});
+            const Box3 box = index.bounds();
+            const std::size_t tiny = index.tiny_patch_count(PatchIndex::count_limit_for_reports);
+            result = {{"bodies", bodies},
+                      {"bounds", {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}}},
+                      {"bezier_patches", index.bezier_patch_count()},
+                      {"tiny_patches", tiny},
+                      {"tiny_patches_counted_all", tiny < PatchIndex::count_limit_for_reports},
+                      {"warnings", warnings}};
+        } catch (const std::exception& e) {
+            std::string message = e.what();
+            asio::post(io_, [respond, message] { respond.error(rpc::bad_model, message); });
+            return;
+        }
+        asio::post(io_, [respond, result = std::move(result)] { respond.result(result); });
+    });
+}
 
 void Daemon::register_file_methods() {
     // {"method":"files.list"} → {"result":{"files":[{"name":"sphere.json","size":5120,"modified":1765650000.1}]}}
@@ -31,28 +60,18 @@ void Daemon::register_file_methods() {
 
     // {"method":"model.inspect","params":{"file":"sphere.json"}}
     // → {"result":{"bodies":[{"name":"sphere","faces":1}],"bounds":{"min":[…],"max":[…]},
-    //     "bezier_patches":8,"tiny_patches":2048,"warnings":[]}}
-    methods_.add_immediate("model.inspect", false, [this](const control::CallContext&, const rpc::Params& p) {
-        std::string path = files_.resolve_existing(p.string("file"));
-        double tolerance = p.optional_number("tolerance").value_or(job_tolerance_mm_);
-        std::vector<std::string> warnings;
-        try {
-            Model model = load_model_file(path, &warnings, ModelLoadOptions{tolerance});
-            SliceSettings settings;
-            settings.tolerance_mm = tolerance;
-            PatchIndex index = PatchIndex::build(model, settings);
-            json bodies = json::array();
-            for (const Body& b : model.bodies) bodies.push_back({{"name", b.name}, {"faces", b.faces.size()}});
-            Box3 box = index.bounds();
-            return json{{"bodies", bodies},
-                        {"bounds", {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}}},
-                        {"bezier_patches", index.bezier_patch_count()},
-                        {"tiny_patches", index.tiny_patch_count()},
-                        {"warnings", warnings}};
-        } catch (const InputError& e) {
-            throw rpc::RpcError(rpc::bad_model, e.what());
-        }
-    });
+    //     "bezier_patches":8,"tiny_patches":2048,"tiny_patches_counted_all":true,"warnings":[]}}
+    // Loading a STEP file and counting its tiny patches take seconds: a helper
+    // thread does it and posts the answer, so a print in progress is never held
+    // up (the event loop feeds the printer).
+    methods_.add("model.inspect", control::Method{[this](const control::CallContext&, const rpc::Params& p,
+                                                         control::Responder respond) {
+                                                      std::string path = files_.resolve_existing(p.string("file"));
+                                                      double tolerance =
+                                                          p.optional_number("tolerance").value_or(job_tolerance_mm_);
+                                                      inspect_model_for_request(path, tolerance, respond);
+                                                  },
+                                                  false});
 }
 
 }  // namespace lamina

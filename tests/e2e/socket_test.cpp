@@ -30,6 +30,9 @@ protected:
         Model model;
         model.bodies.push_back(make_box(Vec3{0, 0, 0}, Vec3{10, 10, 10}, "box"));
         stack_->add_model("box.json", write_model_json(model));
+        Model ball;
+        ball.bodies.push_back(make_sphere(Vec3{0, 0, 50}, 50, "ball"));
+        stack_->add_model("big_ball.json", write_model_json(ball));
         stack_->add_model("broken.json", "{\"format\": \"lamina-nurbs\", \"bodies\": [{\"faces\": 3}]}");
         stack_->start_daemon();
     }
@@ -90,6 +93,26 @@ TEST_F(DaemonSocket, AnUploadedModelIsListedAndCanBeInspected) {
     json inspect = stack_->call("model.inspect", {{"file", "ball.json"}}).at("result");
     EXPECT_EQ(inspect.at("bodies").size(), 1u);
     EXPECT_GT(inspect.at("tiny_patches").get<long long>(), 0);
+    EXPECT_TRUE(inspect.at("tiny_patches_counted_all").get<bool>());
+}
+
+// model.inspect loads and counts on a helper thread: while it works, the
+// event loop (which feeds the printer during a print) goes on answering.
+TEST_F(DaemonSocket, InspectingABigModelDoesNotHoldUpOtherRequests) {
+    lamina::testing::SocketClient slow(stack_->socket());
+    // At τ = 0.0005 a 100 mm sphere has far more tiny patches than a report
+    // counts: a few seconds of counting before the answer.
+    ASSERT_TRUE(slow.send_raw(R"({"jsonrpc":"2.0","id":7,"method":"model.inspect",)"
+                              R"("params":{"file":"big_ball.json","tolerance":0.0005}})"
+                              "\n"));
+    EXPECT_TRUE(stack_->call("server.info").contains("result"));
+    EXPECT_EQ(slow.read_line(std::chrono::milliseconds(1)), std::nullopt)
+        << "server.info was answered while model.inspect was still counting";
+    const std::optional<std::string> answer = slow.read_line(std::chrono::milliseconds(120000));
+    ASSERT_TRUE(answer.has_value());
+    const json result = json::parse(*answer).at("result");
+    EXPECT_FALSE(result.at("tiny_patches_counted_all").get<bool>());
+    EXPECT_GE(result.at("tiny_patches").get<long long>(), 1000000);
 }
 
 TEST_F(DaemonSocket, LaminactlPrintsADaemonErrorAsOneLineAndFails) {

@@ -57,6 +57,14 @@ TEST(PatchIndex, TinyPatchesAreFlatWithinAQuarterToleranceAndNoTallerThanALayer)
     }
 }
 
+TEST(PatchIndex, CountingStopsAtTheLimitReportsGive) {
+    PatchIndex index = PatchIndex::build(test_model(), SliceSettings{0.1, 0.2});
+    const std::size_t all = index.tiny_patch_count();
+    ASSERT_GT(all, 10u);
+    EXPECT_EQ(index.tiny_patch_count(10), 10u);
+    EXPECT_EQ(index.tiny_patch_count(all + 1), all);
+}
+
 TEST(PatchIndex, BoundsCoverTheWholeModel) {
     PatchIndex index = PatchIndex::build(test_model(), SliceSettings{0.1, 0.2});
     EXPECT_NEAR(index.bounds().min.z, 0, 1e-9);
