@@ -71,6 +71,10 @@ link::LinkCallbacks PrinterService::link_callbacks() {
         if (events_.link_changed) events_.link_changed(info());
     };
     c.log = [](const std::string& message) { log_debug("link", message); };
+    // With the debug log on, every line each way from the first one (the
+    // handshake too, where an unfamiliar firmware shows itself) is logged as
+    // "wire"; LinkChannel::open switches it on for a log level raised later.
+    if (log_level() == LogLevel::debug) c.traffic = [](const std::string& line) { log_debug("wire", line); };
     return c;
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "core/gcode/profile.hpp"
@@ -80,6 +81,28 @@ TEST(EndToEnd, AFullPrintExecutesExactlyTheGcodeOfTheModel) {
                                       << (mismatch.first == executed.end() ? "(end)" : *mismatch.first) << "', G-code '"
                                       << (mismatch.second == expected.end() ? "(end)" : *mismatch.second) << "'";
     EXPECT_EQ(status.value("lines_acknowledged", 0LL), static_cast<long long>(expected.size()));
+}
+
+// At log level debug the whole conversation with the board is in the log,
+// from its first line: the handshake is where an unfamiliar firmware shows
+// what it is.
+TEST(EndToEnd, TheDebugLogHoldsTheHandshakeLineByLine) {
+    StackOptions options;
+    options.log_level = "debug";
+    Stack stack(options);
+    stack.start_daemon();
+    const std::string log = stack.daemon_log();
+    auto traced = [&](const std::string& direction, const std::string& text) {
+        std::istringstream lines(log);
+        for (std::string line; std::getline(lines, line);)
+            if (line.find("wire: ") != std::string::npos && line.find(direction + " ") != std::string::npos &&
+                line.find(text) != std::string::npos)
+                return true;
+        return false;
+    };
+    EXPECT_TRUE(traced("->", "M110 N0")) << log;
+    EXPECT_TRUE(traced("->", "M115")) << log;
+    EXPECT_TRUE(traced("<-", "FIRMWARE_NAME:")) << "the board's answer too:\n" << log;
 }
 
 TEST(EndToEnd, PrintingStartsBeforeSlicingFinishesAndStaysWithinTheEffectiveLookahead) {

@@ -153,7 +153,9 @@ Stack::Stack(StackOptions options) : options_(std::move(options)) {
                 {"models_dir", (dir_ / "models").string()},
                 {"state_dir", (dir_ / "state").string()},
                 {"lookahead_layers", options_.lookahead_layers},
-                {"log_level", ::getenv("LAMINA_E2E_DEBUG") ? "debug" : "info"}};
+                {"log_level", !options_.log_level.empty()     ? options_.log_level
+                              : ::getenv("LAMINA_E2E_DEBUG") ? "debug"
+                                                             : "info"}};
     std::ofstream(dir_ / "lamina.json") << config.dump(2);
 }
 

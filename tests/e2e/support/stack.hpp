@@ -55,6 +55,7 @@ struct StackOptions {
     int lookahead_layers = 4;
     bool with_mock = true;
     std::string port;  // overrides the mock's pty path
+    std::string log_level;  // laminad's; empty: debug with LAMINA_E2E_DEBUG set, else info
 };
 
 class Stack {
