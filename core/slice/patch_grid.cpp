@@ -10,8 +10,13 @@
 
 namespace lamina {
 
-void bernstein(int degree, double x, double* out) {
-    // de Casteljau-style triangle: stable for x in [0, 1].
+namespace {
+
+// The Bernstein basis of a degree known at compile time (kDegree > 0) or not
+// (0), by the de Casteljau-style triangle: stable for x in [0, 1].
+template <int kDegree>
+void bernstein_of(int count_degree, double x, double* out) {
+    const int degree = kDegree > 0 ? kDegree : count_degree;
     out[0] = 1;
     double y = 1 - x;
     for (int k = 1; k <= degree; ++k) {
@@ -24,6 +29,10 @@ void bernstein(int degree, double x, double* out) {
         out[k] = saved;
     }
 }
+
+}  // namespace
+
+void bernstein(int degree, double x, double* out) { bernstein_of<0>(degree, x, out); }
 
 namespace {
 
@@ -42,25 +51,7 @@ void bernstein_derivative(int degree, double x, double* out) {
     }
 }
 
-
 constexpr int max_root_iterations = 60;
-
-// bernstein() for a degree known at compile time (kDegree > 0) or not (0).
-template <int kDegree>
-void bernstein_of(int count_degree, double x, double* out) {
-    const int degree = kDegree > 0 ? kDegree : count_degree;
-    out[0] = 1;
-    double y = 1 - x;
-    for (int k = 1; k <= degree; ++k) {
-        double saved = 0;
-        for (int i = 0; i < k; ++i) {
-            double value = out[i];
-            out[i] = saved + y * value;
-            saved = x * value;
-        }
-        out[k] = saved;
-    }
-}
 
 // Value and derivative of the Bernstein polynomial g[0..degree] at x, and
 // the value of w[0..degree] (de Casteljau, both in one pass).

@@ -17,6 +17,7 @@
 
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/patch_index.hpp"
+#include "tests/core/slice/support/case_text.hpp"
 #include "tests/core/slice/support/section_metrics.hpp"
 #include "tests/core/slice/support/test_solids.hpp"
 #include "tests/core/slice/support/tilted_solids.hpp"
@@ -55,18 +56,12 @@ const PatchIndex& index_for(const std::string& solid, double tolerance) {
     return *slot;
 }
 
-std::string fmt(double v, const char* format) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, format, v);
-    return buffer;
-}
-
 void expect_exact(const HairCase& c) {
     const Layer layer = slice_layer(index_for(c.solid, c.tolerance), c.z, SliceSettings{c.tolerance, kLayerHeight});
     const std::vector<std::string> problems = compare_layer(layer, section_of(c.solid, c.z), c.tolerance);
     std::string message;
     for (const std::string& p : problems) message += "\n  - " + p;
-    EXPECT_TRUE(problems.empty()) << c.solid << " z=" << fmt(c.z, "%.10g") << " τ=" << c.tolerance << ":" << message;
+    EXPECT_TRUE(problems.empty()) << c.solid << " z=" << number_text(c.z, "%.10g") << " τ=" << c.tolerance << ":" << message;
 }
 
 double lowest(TiltedKind k) { return tilted_special_heights(k).front().z; }

@@ -23,6 +23,7 @@
 
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/patch_index.hpp"
+#include "tests/core/slice/support/case_text.hpp"
 #include "tests/core/slice/support/exact_sections.hpp"
 #include "tests/core/slice/support/section_metrics.hpp"
 #include "tests/core/slice/support/test_solids.hpp"
@@ -54,21 +55,6 @@ const char* kind_name(HeightKind k) {
     return "";
 }
 
-std::string fmt(double v, const char* format = "%.6g") {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, format, v);
-    return buffer;
-}
-
-// "z39p999" for 39.999: test names allow only letters, digits and '_'.
-std::string name_number(double v) {
-    std::string s = fmt(v, "%.5f");
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-    for (char& c : s) c = c == '.' ? 'p' : c == '-' ? 'm' : c;
-    return s;
-}
-
 std::string case_name(const ::testing::TestParamInfo<SliceCase>& info) {
     const SliceCase& c = info.param;
     static const char* kinds[] = {"exact", "below", "above", "ordinary"};
@@ -95,34 +81,6 @@ Layer slice(SolidKind solid, bool moved, double z, double tolerance) {
     return slice_layer(index_for(solid, moved, tolerance), z, SliceSettings{tolerance, kLayerHeight});
 }
 
-std::string describe(const Layer& layer) {
-    std::string out = std::to_string(layer.regions.size()) + " region(s)";
-    for (const Region& r : layer.regions)
-        out += " [" + std::to_string(r.outer.size()) + " points, " + std::to_string(r.holes.size()) + " hole(s), area " +
-               fmt(region_area(r)) + (r.planar ? ", planar" : "") + "]";
-    out += ", " + std::to_string(layer.touches.size()) + " touch(es)";
-    for (const Touch& t : layer.touches)
-        out += std::string(" [") + (t.type == TouchType::point ? "point" : t.type == TouchType::line ? "line" : "curve") +
-               ", material " + (t.side == MaterialSide::above ? "above" : "below") + ", first point (" +
-               (t.points.empty() ? std::string("-") : fmt(t.points[0].x) + ", " + fmt(t.points[0].y)) + ")]";
-    for (const std::string& w : layer.warnings) out += "; warning: " + w;
-    return out;
-}
-
-std::string describe(const ExactSection& s, double tolerance) {
-    std::string out = std::to_string(s.regions.size()) + " region(s)";
-    for (const ExactRegion& r : s.regions) {
-        out += " [" + r.description;
-        if (r.thin && r.thin->thickness <= tolerance) out += ", or " + r.thin->feature.describe() + " (thinner than τ)";
-        out += "]";
-    }
-    out += ", " + std::to_string(s.touches.size()) + " touch(es)";
-    for (const ExactTouch& t : s.touches) out += " [" + t.describe() + "]";
-    for (const ExactTouch& t : s.tolerated_touches)
-        if (t.gap <= tolerance) out += " (tolerated: " + t.describe() + ")";
-    return out;
-}
-
 class SpecialCases : public ::testing::TestWithParam<SliceCase> {};
 
 TEST_P(SpecialCases, LayerMatchesTheExactSection) {
@@ -135,8 +93,8 @@ TEST_P(SpecialCases, LayerMatchesTheExactSection) {
     if (std::getenv("LAMINA_SHOW_LAYERS") != nullptr)  // for a person checking the checker
         std::printf("  expected: %s\n  got:      %s\n", describe(exact, c.tolerance).c_str(), describe(layer).c_str());
     if (problems.empty()) return;
-    std::string message = solid_name(c.solid) + " " + placement.describe() + ", z=" + fmt(z, "%.9g") + " (" +
-                          kind_name(c.kind) + "), τ=" + fmt(c.tolerance) + ":";
+    std::string message = solid_name(c.solid) + " " + placement.describe() + ", z=" + number_text(z, "%.9g") + " (" +
+                          kind_name(c.kind) + "), τ=" + number_text(c.tolerance) + ":";
     for (const std::string& p : problems) message += "\n  - " + p;
     message += "\n  expected: " + describe(exact, c.tolerance) + "\n  got:      " + describe(layer);
     ADD_FAILURE() << message;
@@ -149,7 +107,7 @@ TEST_P(SpecialCases, MovedSolidGivesTheSameAnswerAsInPlace) {
     if (!c.moved) GTEST_SKIP() << "only for the moved solids";
     const Layer moved = slice(c.solid, true, c.z + kMoved.offset.z, c.tolerance);
     const Layer here = slice(c.solid, false, c.z, c.tolerance);
-    const std::string where = solid_name(c.solid) + " z=" + fmt(c.z, "%.9g") + " τ=" + fmt(c.tolerance) +
+    const std::string where = solid_name(c.solid) + " z=" + number_text(c.z, "%.9g") + " τ=" + number_text(c.tolerance) +
                               ", in place vs " + kMoved.describe() + ": ";
     auto holes = [](const Layer& l) {
         std::vector<std::size_t> out;

@@ -15,6 +15,7 @@
 
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/patch_index.hpp"
+#include "tests/core/slice/support/case_text.hpp"
 #include "tests/core/slice/support/section_metrics.hpp"
 #include "tests/core/slice/support/tilted_solids.hpp"
 
@@ -30,20 +31,6 @@ struct TiltedCase {
     std::string what;  // which height this is
     double tolerance = 0.02;
 };
-
-std::string fmt(double v, const char* format = "%.6g") {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, format, v);
-    return buffer;
-}
-
-std::string name_number(double v) {
-    std::string s = fmt(v, "%.5f");
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-    for (char& c : s) c = c == '.' ? 'p' : c == '-' ? 'm' : c;
-    return s;
-}
 
 std::string case_name(const ::testing::TestParamInfo<TiltedCase>& info) {
     return tilted_name(info.param.solid) + "_z" + name_number(info.param.z) + "_tol" +
@@ -63,43 +50,16 @@ const PatchIndex& index_for(TiltedKind solid, double tolerance) {
     return *slot;
 }
 
-std::string describe(const Layer& layer) {
-    std::string out = std::to_string(layer.regions.size()) + " region(s)";
-    for (const Region& r : layer.regions)
-        out += " [" + std::to_string(r.outer.size()) + " points, " + std::to_string(r.holes.size()) +
-               " hole(s), area " + fmt(region_area(r)) + (r.planar ? ", planar" : "") + "]";
-    out += ", " + std::to_string(layer.touches.size()) + " touch(es)";
-    for (const Touch& t : layer.touches) {
-        out += std::string(" [") + (t.type == TouchType::point ? "point" : t.type == TouchType::line ? "line" : "curve") +
-               ", material " + (t.side == MaterialSide::above ? "above" : "below");
-        for (std::size_t k = 0; k < t.points.size() && k < 2; ++k)
-            out += " (" + fmt(t.points[k].x) + ", " + fmt(t.points[k].y) + ")";
-        out += "]";
-    }
-    for (const std::string& w : layer.warnings) out += "; warning: " + w;
-    return out;
-}
-
-std::string describe(const ExactSection& s) {
-    std::string out = std::to_string(s.regions.size()) + " region(s)";
-    for (const ExactRegion& r : s.regions) out += " [" + r.description + "]";
-    out += ", " + std::to_string(s.touches.size()) + " touch(es)";
-    for (const ExactTouch& t : s.touches) out += " [" + t.describe() + "]";
-    for (const ExactTouch& t : s.tolerated_touches) out += " (tolerated: " + t.describe() + ")";
-    if (s.regions_may_merge) out += " (regions meet at points: may merge)";
-    return out;
-}
-
 void expect_exact(const TiltedCase& c) {
     const Layer layer = slice_layer(index_for(c.solid, c.tolerance), c.z, SliceSettings{c.tolerance, kLayerHeight});
     const ExactSection exact = tilted_section(c.solid, c.z);
     const std::vector<std::string> problems = compare_layer(layer, exact, c.tolerance);
     if (std::getenv("LAMINA_SHOW_LAYERS") != nullptr)
-        std::printf("  expected: %s\n  got:      %s\n", describe(exact).c_str(), describe(layer).c_str());
+        std::printf("  expected: %s\n  got:      %s\n", describe(exact, c.tolerance).c_str(), describe(layer).c_str());
     if (problems.empty()) return;
-    std::string message = tilted_name(c.solid) + " z=" + fmt(c.z, "%.9g") + " (" + c.what + "), τ=" + fmt(c.tolerance) + ":";
+    std::string message = tilted_name(c.solid) + " z=" + number_text(c.z, "%.9g") + " (" + c.what + "), τ=" + number_text(c.tolerance) + ":";
     for (const std::string& p : problems) message += "\n  - " + p;
-    message += "\n  expected: " + describe(exact) + "\n  got:      " + describe(layer);
+    message += "\n  expected: " + describe(exact, c.tolerance) + "\n  got:      " + describe(layer);
     ADD_FAILURE() << message;
 }
 
