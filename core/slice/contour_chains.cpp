@@ -36,8 +36,14 @@ double perimeter(const std::vector<Vec2>& points, bool closed) {
 }  // namespace
 
 double signed_area(const std::vector<Vec2>& ring) {
+    // About the first point: with coordinates ~100 mm from the origin the
+    // plain shoelace sum's products are ~1e4 mm² and its rounding ~1e-12 mm²,
+    // which gave a speck of a hole with no area an area of 2⁻⁴⁰ mm² and, by
+    // 2·area / perimeter, a width far above the sliver width (AS1 at τ 0.005).
+    if (ring.empty()) return 0;
+    const Vec2 origin = ring.front();
     double area = 0;
-    for (std::size_t i = 0, n = ring.size(); i < n; ++i) area += cross(ring[i], ring[(i + 1) % n]);
+    for (std::size_t i = 1, n = ring.size(); i + 1 < n; ++i) area += cross(ring[i] - origin, ring[i + 1] - origin);
     return area / 2;
 }
 

@@ -67,5 +67,19 @@ TEST(ContourChains, RingTracedFromOneSideIsAClosedContour) {
     EXPECT_DOUBLE_EQ(std::abs(signed_area(contours.front().points)), 100.0);
 }
 
+// A speck of a ring a few nanometres across, far out on the bed (what
+// Clipper leaves where touching bodies meet): its area is ~1e-17 mm², not the
+// ~7e-12 mm² of rounding that the plain shoelace sum gives at coordinates
+// ~200 mm (which made such specks holes wider than the sliver width: AS1 at
+// τ = 0.005 had seven), and a unit square there has area 1 to the last digits.
+TEST(SignedArea, IsExactEnoughFarFromTheOrigin) {
+    const std::vector<Vec2> speck{{237.83340378971732, 160.57191525859304},
+                                  {237.83340379271732, 160.57191525659303},
+                                  {237.83340379171733, 160.57191526059304}};
+    EXPECT_LT(std::abs(signed_area(speck)), 1e-16);
+    const std::vector<Vec2> square{{237.5, 160.5}, {238.5, 160.5}, {238.5, 161.5}, {237.5, 161.5}};
+    EXPECT_NEAR(signed_area(square), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace lamina
