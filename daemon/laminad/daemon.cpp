@@ -66,6 +66,20 @@ Daemon::~Daemon() {
     printer_.write_mock_log(options_.mock_log_path);
 }
 
+void Daemon::answer_from_helper(control::Responder respond, std::function<rpc::json()> work) {
+    helpers_.emplace_back([this, respond, work = std::move(work)](std::stop_token) {
+        rpc::json result;
+        try {
+            result = work();
+        } catch (const std::exception& e) {
+            std::string message = e.what();
+            asio::post(io_, [respond, message] { respond.error(rpc::bad_model, message); });
+            return;
+        }
+        asio::post(io_, [respond, result = std::move(result)] { respond.result(result); });
+    });
+}
+
 void Daemon::start() {
     server_.start();
     if (jobs_.record().id > 0)

@@ -57,6 +57,9 @@ private:
     rpc::json start_job(const rpc::Params& params);
     void slice_layer_for_request(std::size_t index, bool svg, control::Responder respond);
     void inspect_model_for_request(const std::string& path, double tolerance, control::Responder respond);
+    // Runs `work` on a helper thread and posts its result (or its exception's
+    // message, as a model error) back to the loop as the answer.
+    void answer_from_helper(control::Responder respond, std::function<rpc::json()> work);
 
     asio::io_context& io_;
     DaemonOptions options_;

@@ -11,30 +11,22 @@ namespace lamina {
 using rpc::json;
 
 void Daemon::inspect_model_for_request(const std::string& path, double tolerance, control::Responder respond) {
-    helpers_.emplace_back([this, path, tolerance, respond](std::stop_token) {
-        json result;
-        try {
-            std::vector<std::string> warnings;
-            Model model = load_model_file(path, &warnings, ModelLoadOptions{tolerance});
-            SliceSettings settings;
-            settings.tolerance_mm = tolerance;
-            PatchIndex index = PatchIndex::build(model, settings);
-            json bodies = json::array();
-            for (const Body& b : model.bodies) bodies.push_back({{"name", b.name}, {"faces", b.faces.size()}});
-            const Box3 box = index.bounds();
-            const std::size_t tiny = index.tiny_patch_count(PatchIndex::count_limit_for_reports);
-            result = {{"bodies", bodies},
-                      {"bounds", {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}}},
-                      {"bezier_patches", index.bezier_patch_count()},
-                      {"tiny_patches", tiny},
-                      {"tiny_patches_counted_all", tiny < PatchIndex::count_limit_for_reports},
-                      {"warnings", warnings}};
-        } catch (const std::exception& e) {
-            std::string message = e.what();
-            asio::post(io_, [respond, message] { respond.error(rpc::bad_model, message); });
-            return;
-        }
-        asio::post(io_, [respond, result = std::move(result)] { respond.result(result); });
+    answer_from_helper(respond, [path, tolerance] {
+        std::vector<std::string> warnings;
+        Model model = load_model_file(path, &warnings, ModelLoadOptions{tolerance});
+        SliceSettings settings;
+        settings.tolerance_mm = tolerance;
+        PatchIndex index = PatchIndex::build(model, settings);
+        json bodies = json::array();
+        for (const Body& b : model.bodies) bodies.push_back({{"name", b.name}, {"faces", b.faces.size()}});
+        const Box3 box = index.bounds();
+        const std::size_t tiny = index.tiny_patch_count(PatchIndex::count_limit_for_reports);
+        return json{{"bodies", bodies},
+                    {"bounds", {{"min", {box.min.x, box.min.y, box.min.z}}, {"max", {box.max.x, box.max.y, box.max.z}}}},
+                    {"bezier_patches", index.bezier_patch_count()},
+                    {"tiny_patches", tiny},
+                    {"tiny_patches_counted_all", tiny < PatchIndex::count_limit_for_reports},
+                    {"warnings", warnings}};
     });
 }
 

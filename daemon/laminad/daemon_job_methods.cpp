@@ -99,23 +99,16 @@ void Daemon::slice_layer_for_request(std::size_t index, bool svg, control::Respo
                                                 std::to_string(heights.size()) + " layers)");
     double z = heights[index];
     // Slicing takes a while: a helper thread does it and posts the answer.
-    helpers_.emplace_back([this, patches, slicing, z, index, svg, respond](std::stop_token) {
-        json result;
-        try {
-            Layer layer = slice_layer(*patches, z, slicing);
-            result = {{"index", index}, {"layer", layer_to_json(layer)}};
-            if (svg) {
-                SvgOptions options;
-                options.tolerance_mm = slicing.tolerance_mm;
-                options.title = jobs_.record().file + " layer " + std::to_string(index);
-                result["svg"] = layer_to_svg(layer, options);
-            }
-        } catch (const std::exception& e) {
-            std::string message = e.what();
-            asio::post(io_, [respond, message] { respond.error(rpc::bad_model, message); });
-            return;
+    answer_from_helper(respond, [this, patches, slicing, z, index, svg] {
+        Layer layer = slice_layer(*patches, z, slicing);
+        json result = {{"index", index}, {"layer", layer_to_json(layer)}};
+        if (svg) {
+            SvgOptions options;
+            options.tolerance_mm = slicing.tolerance_mm;
+            options.title = jobs_.record().file + " layer " + std::to_string(index);
+            result["svg"] = layer_to_svg(layer, options);
         }
-        asio::post(io_, [respond, result = std::move(result)] { respond.result(result); });
+        return result;
     });
 }
 

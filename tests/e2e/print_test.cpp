@@ -7,7 +7,9 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -160,6 +162,38 @@ TEST(EndToEnd, PauseParksAndResumeContinuesThenCancelTurnsTheHeatersOff) {
     EXPECT_EQ(tail, (std::vector<std::string>{"M104 S0", "M140 S0", "M107", "M84"}));
     json status = stack.call("job.status").at("result");
     EXPECT_EQ(status.value("state", ""), "cancelled");
+}
+
+// job.layer slices the asked layer of the running job on a helper thread: a
+// sphere's layer is the exact circle's disc (area within the τ-band), drawn
+// as SVG on request; a layer past the top is "not found", naming the count.
+TEST(EndToEnd, JobLayerAnswersWithTheSlicedLayerWhilePrinting) {
+    StackOptions options;
+    options.mock_speed = 5;
+    Stack stack(options);
+    stack.add_model("sphere.json", sphere_model(8));
+    stack.start_daemon();
+    ASSERT_TRUE(stack.call("job.start", {{"file", "sphere.json"}}).contains("result"));
+    stack.wait_for_job([](const json& s) { return s.value("layer_printing", -1) >= 1 || finished(s); });
+    const json answer = stack.call("job.layer", {{"index", 30}, {"svg", true}});
+    ASSERT_TRUE(answer.contains("result")) << answer.dump();
+    const json& layer = answer.at("result").at("layer");
+    const double z = layer.at("z").get<double>(), radius2 = 64 - (z - 8) * (z - 8);
+    ASSERT_EQ(layer.at("regions").size(), 1u) << "z " << z;
+    const json& outer = layer.at("regions")[0].at("outer");
+    double twice_area = 0;
+    for (std::size_t i = 0, n = outer.size(); i < n; ++i) {
+        const json &a = outer[i], &b = outer[(i + 1) % n];
+        twice_area += a[0].get<double>() * b[1].get<double>() - b[0].get<double>() * a[1].get<double>();
+    }
+    const double tau = 0.02, exact = std::numbers::pi * radius2;
+    EXPECT_NEAR(twice_area / 2, exact, 2 * tau * 2 * std::numbers::pi * std::sqrt(radius2)) << "z " << z;
+    EXPECT_NE(answer.at("result").at("svg").get<std::string>().find("<svg xmlns="), std::string::npos);
+    const json past = stack.call("job.layer", {{"index", 100000}});
+    ASSERT_TRUE(past.contains("error")) << past.dump();
+    EXPECT_EQ(past.at("error").at("code").get<int>(), -32002);
+    EXPECT_NE(past.at("error").at("message").get<std::string>().find("the job has"), std::string::npos);
+    EXPECT_EQ(stack.call("job.cancel").at("result").value("state", ""), "cancelled");
 }
 
 TEST(EndToEnd, EmergencyStopPutsM112OnTheWireAndFailsTheJob) {
