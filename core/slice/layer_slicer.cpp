@@ -75,6 +75,19 @@ bool below_resolution(const Contour& contour, double tau, Vec2& centre) {
                        [&](Vec2 p) { return distance(p, centre) <= tau / 2; });
 }
 
+// Whether a contour below the resolution has its centre in a cell of the
+// component: the surface crosses the plane there, but only within that speck,
+// so to the printer the component is a touch even where it is STRONG with no
+// WEAK cell around (1e-7 below a cone's apex, every sample within τ of the
+// plane lies in the apex's four cells, on both sides of the plane); its side
+// comes from the samples' normals.
+bool holds_speck(const CellGrid& grid, int component, const std::vector<Vec2>& specks) {
+    return std::any_of(specks.begin(), specks.end(), [&](Vec2 centre) {
+        const Cell* cell = grid.find(grid.ix_of(centre.x), grid.iy_of(centre.y));
+        return cell && cell->component == component;
+    });
+}
+
 // Whether any ring of the regions passes within `reach` of p.
 bool ring_near(const std::vector<Region>& regions, Vec2 p, double reach) {
     auto near = [&](const Ring& ring) {
@@ -114,14 +127,16 @@ void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& 
     grid.classify_voxels();
     fill_gaps(grid);
     std::vector<CellComponent> components = separate_components(grid);
-    for (const CellComponent& component : components) {
+    for (std::size_t id = 0; id < components.size(); ++id) {
+        const CellComponent& component = components[id];
         if (component.has_crossing) {
             mark_crossing_boundary(grid, component);
         } else if (component.in_plane) {
             for (int cell : component.cells)
                 grid.cells()[static_cast<std::size_t>(cell)].state = CellState::boundary;
         } else if (component.kind == ContactKind::touch_above ||
-                   component.kind == ContactKind::touch_below) {
+                   component.kind == ContactKind::touch_below ||
+                   holds_speck(grid, static_cast<int>(id), specks)) {
             if (auto touch = build_touch(grid, component, samples.samples, tau)) {
                 // Where a speck's loop survives the union, it is the answer, not the touch.
                 const bool speck = !touch->points.empty() &&

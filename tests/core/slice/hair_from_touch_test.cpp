@@ -108,15 +108,13 @@ TEST(HairFromTouch, VoidPolesOfAHollowSphereKeepTheirPointTouchesJustInside) {
     expect_exact({"hollow_sphere", 35 - 1e-7, 0.02});
 }
 
-// Still failing: 1e-7 below the cone's apex its section, a disc r = 7e-8, is
-// dropped by the union, and the apex's four cells (the apex is a grid corner)
-// are STRONG with no WEAK cell around — all the cone within τ of the plane lies
-// in them — and samples strictly on both sides (the apex 1e-7 above, the rest
-// below), so separation.cpp (the perpendicular rule at the end of
-// separate_components) keeps them perpendicular, layer_slicer.cpp marks them
-// repaired_exterior, and no point touch is reported. Exactly at the apex its
-// samples lie on the plane and the same rule makes it a touch.
-TEST(HairFromTouch, DISABLED_ConeApexKeepsItsPointTouchJustInside) { expect_exact({"cone", 30 - 1e-7, 0.02}); }
+// 1e-7 below the cone's apex its section, a disc r = 7e-8, is dropped by the
+// union, and the apex's four cells (the apex is a grid corner) are STRONG with
+// no WEAK cell around — all the cone within τ of the plane lies in them — and
+// samples strictly on both sides (the apex 1e-7 above, the rest below). They
+// were taken for a perpendicular wall and no point touch was reported; the
+// speck's loop in them makes them a touch.
+TEST(HairFromTouch, ConeApexKeepsItsPointTouchJustInside) { expect_exact({"cone", 30 - 1e-7, 0.02}); }
 
 }  // namespace
 }  // namespace lamina::testing
