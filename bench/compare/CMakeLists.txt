@@ -7,6 +7,7 @@
 # bench_compare: the runner that writes docs/comparison.md and
 # docs/comparison/*.svg.
 set(LAMINA_COMPARE_ORACLE
+  ${PROJECT_SOURCE_DIR}/tests/core/slice/support/case_text.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/slice/support/exact_sections.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/slice/support/section_metrics.cpp)
 file(GLOB compare_lib_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp")

@@ -8,5 +8,6 @@ file(GLOB compare_lib_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/bench/com
 lamina_add_test_suite(test_core_compare LABEL core
   DEPS lamina_core_slice lamina_core_mesh lamina_core_model lamina_core_nurbs PkgConfig::POLYCLIPPING)
 target_sources(test_core_compare PRIVATE ${compare_lib_sources}
+  ${PROJECT_SOURCE_DIR}/tests/core/slice/support/case_text.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/slice/support/exact_sections.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/slice/support/section_metrics.cpp)

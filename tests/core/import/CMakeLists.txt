@@ -4,5 +4,6 @@
 lamina_add_test_suite(test_core_import LABEL core
   DEPS lamina_core_import lamina_core_mesh lamina_core_model lamina_core_slice lamina_core_nurbs)
 target_sources(test_core_import PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/core/slice/support/case_text.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/slice/support/exact_sections.cpp
   ${PROJECT_SOURCE_DIR}/tests/core/slice/support/section_metrics.cpp)

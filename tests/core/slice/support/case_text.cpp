@@ -13,6 +13,16 @@ std::string number_text(double value, const char* format) {
     return buffer;
 }
 
+// Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on "(" + string.
+std::string point_text(Vec2 p) {
+    std::string out = "(";
+    out += number_text(p.x);
+    out += ", ";
+    out += number_text(p.y);
+    out += ")";
+    return out;
+}
+
 std::string name_number(double value) {
     std::string s = number_text(value, "%.5f");
     while (s.back() == '0') s.pop_back();

@@ -11,6 +11,8 @@
 namespace lamina::testing {
 
 std::string number_text(double value, const char* format = "%.6g");
+// "(x, y)" with number_text's digits.
+std::string point_text(Vec2 p);
 // A number as test names allow it (letters, digits, '_'): "39p999" for
 // 39.999, "m2p5" for −2.5.
 std::string name_number(double value);

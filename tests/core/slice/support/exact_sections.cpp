@@ -4,6 +4,7 @@
 // annulus R ± √(r² − (z − c_z)²); a cone a disc shrinking linearly to its apex;
 // a cylinder lying along x a rectangle of half-width √(r² − (z − c_z)²).
 #include "tests/core/slice/support/exact_sections.hpp"
+#include "tests/core/slice/support/case_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,21 +21,6 @@ constexpr double kPi = std::numbers::pi;
 // Heights closer than this to a special height are that height (the tests
 // slice exactly there or at least 1e-3 mm away).
 constexpr double kSame = 1e-9;
-
-std::string fmt(double v) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
-std::string fmt(Vec2 p) {
-    std::string out = "(";
-    out += fmt(p.x);
-    out += ", ";
-    out += fmt(p.y);
-    out += ")";
-    return out;
-}
 
 // √(r² − d²) without cancellation near |d| = r; 0 when |d| ≥ r.
 double half_chord(double r, double d) {
@@ -77,7 +63,7 @@ ExactRegion disc_region(Vec2 c, double radius, bool planar) {
     ExactRegion r;
     r.outer = ExactLoop::circle(c, radius);
     r.planar = planar;
-    r.description = std::string(planar ? "planar " : "") + "disc r=" + fmt(radius) + " centre " + fmt(c);
+    r.description = std::string(planar ? "planar " : "") + "disc r=" + number_text(radius) + " centre " + point_text(c);
     return r;
 }
 
@@ -85,8 +71,8 @@ ExactRegion rectangle_region(Vec2 min, Vec2 max, bool planar) {
     ExactRegion r;
     r.outer = ExactLoop::rectangle(min, max);
     r.planar = planar;
-    r.description = std::string(planar ? "planar " : "") + "rectangle [" + fmt(min.x) + ", " + fmt(max.x) +
-                    "] x [" + fmt(min.y) + ", " + fmt(max.y) + "]";
+    r.description = std::string(planar ? "planar " : "") + "rectangle [" + number_text(min.x) + ", " + number_text(max.x) +
+                    "] x [" + number_text(min.y) + ", " + number_text(max.y) + "]";
     return r;
 }
 
@@ -130,9 +116,9 @@ ExactSection torus_section(double z) {
         ExactRegion region;
         region.outer = ExactLoop::circle(c.xy(), major + w);
         region.holes.push_back({ExactLoop::circle(c.xy(), major - w, true), std::nullopt,
-                                "circle r=" + fmt(major - w)});
+                                "circle r=" + number_text(major - w)});
         region.thin = Thinness{curve_touch(ExactLoop::circle(c.xy(), major), side, 0), w};
-        region.description = "annulus r=" + fmt(major - w) + " .. " + fmt(major + w);
+        region.description = "annulus r=" + number_text(major - w) + " .. " + number_text(major + w);
         s.regions.push_back(std::move(region));
     }
     return s;
@@ -209,7 +195,7 @@ ExactRegion lens_union(double rho) {
     ExactRegion region;
     region.outer.pieces = {CurvePiece::arc({10, 0}, rho, -(kPi - alpha), kPi - alpha),
                            CurvePiece::arc({-10, 0}, rho, alpha, 2 * kPi - alpha)};
-    region.description = "union of discs r=" + fmt(rho) + " centres (+-10, 0), neck half-width " + fmt(h);
+    region.description = "union of discs r=" + number_text(rho) + " centres (+-10, 0), neck half-width " + number_text(h);
     return region;
 }
 
@@ -245,9 +231,9 @@ ExactSection hollow_sphere_section(double z) {
     } else {
         const double rho = half_chord(inner, d);
         s.regions[0].holes.push_back({ExactLoop::circle(c.xy(), rho, true),
-                                      Thinness{point_touch(c.xy(), side, 0), rho}, "circle r=" + fmt(rho)});
+                                      Thinness{point_touch(c.xy(), side, 0), rho}, "circle r=" + number_text(rho)});
         s.regions[0].thin.reset();  // a disc with a hole is not within τ of a point
-        s.regions[0].description += " with a hole r=" + fmt(rho);
+        s.regions[0].description += " with a hole r=" + number_text(rho);
     }
     return s;
 }
@@ -385,14 +371,14 @@ double ExactRegion::area() const {
 std::string ExactTouch::describe() const {
     std::string out = std::string(type == TouchType::point ? "point" : type == TouchType::line ? "line" : "curve") +
                       " touch (material " + (side == MaterialSide::above ? "above" : "below") + ")";
-    if (type == TouchType::point && !points.empty()) out += " at " + fmt(points[0]);
-    if (type == TouchType::line && points.size() == 2) out += " from " + fmt(points[0]) + " to " + fmt(points[1]);
+    if (type == TouchType::point && !points.empty()) out += " at " + point_text(points[0]);
+    if (type == TouchType::line && points.size() == 2) out += " from " + point_text(points[0]) + " to " + point_text(points[1]);
     if (type == TouchType::curve && curve && !curve->pieces.empty()) {
         const CurvePiece& p = curve->pieces[0];
-        out += p.is_arc ? " along the circle r=" + fmt(p.radius) + " centre " + fmt(p.center)
-                        : " along a closed curve of length " + fmt(curve->length());
+        out += p.is_arc ? " along the circle r=" + number_text(p.radius) + " centre " + point_text(p.center)
+                        : " along a closed curve of length " + number_text(curve->length());
     }
-    if (gap > 0) out += ", " + fmt(gap) + " mm from the plane";
+    if (gap > 0) out += ", " + number_text(gap) + " mm from the plane";
     return out;
 }
 
@@ -403,8 +389,8 @@ Vec2 Placement::apply(Vec2 p) const {
 
 std::string Placement::describe() const {
     if (identity()) return "in place";
-    return "rotated " + fmt(angle_radians) + " rad about z, moved by (" + fmt(offset.x) + ", " + fmt(offset.y) +
-           ", " + fmt(offset.z) + ")";
+    return "rotated " + number_text(angle_radians) + " rad about z, moved by (" + number_text(offset.x) + ", " + number_text(offset.y) +
+           ", " + number_text(offset.z) + ")";
 }
 
 std::vector<SolidKind> all_solids() {

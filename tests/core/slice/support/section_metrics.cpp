@@ -3,6 +3,7 @@
 // than τ may instead appear as the touch feature it degenerates to; touches
 // are matched by type, side and position within τ.
 #include "tests/core/slice/support/section_metrics.hpp"
+#include "tests/core/slice/support/case_text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,20 +15,6 @@ namespace lamina::testing {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string fmt(double v) {
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-std::string fmt(Vec2 p) {
-    std::string out = "(";
-    out += fmt(p.x);
-    out += ", ";
-    out += fmt(p.y);
-    out += ")";
-    return out;
-}
 
 // Plain √ rather than std::hypot: these run millions of times per layer.
 double fast_distance(Vec2 p, Vec2 q) {
@@ -119,9 +106,9 @@ const char* name(MaterialSide s) { return s == MaterialSide::above ? "above" : "
 std::string describe(const Touch& t) {
     std::string out = std::string(name(t.type)) + " touch (material " + name(t.side) + ")";
     if (t.points.empty()) return out + " without points";
-    if (t.type == TouchType::point) return out + " at " + fmt(t.points[0]);
-    if (t.type == TouchType::line) return out + " from " + fmt(t.points.front()) + " to " + fmt(t.points.back());
-    return out + " through " + std::to_string(t.points.size()) + " points starting " + fmt(t.points[0]);
+    if (t.type == TouchType::point) return out + " at " + point_text(t.points[0]);
+    if (t.type == TouchType::line) return out + " from " + point_text(t.points.front()) + " to " + point_text(t.points.back());
+    return out + " through " + std::to_string(t.points.size()) + " points starting " + point_text(t.points[0]);
 }
 
 // How far the output touch is from the exact one (∞ when of another type).
@@ -163,8 +150,8 @@ void check_rings(const Layer& layer, std::vector<std::string>& out) {
             if (ring.front() == ring.back()) out.push_back(where + " " + what + " repeats its first point at the end");
             const double a = ring_signed_area(ring);
             if (outer && !(a > 0))
-                out.push_back(where + " outer ring is not counter-clockwise (signed area " + fmt(a) + ")");
-            if (!outer && !(a < 0)) out.push_back(where + " " + what + " is not clockwise (signed area " + fmt(a) + ")");
+                out.push_back(where + " outer ring is not counter-clockwise (signed area " + number_text(a) + ")");
+            if (!outer && !(a < 0)) out.push_back(where + " " + what + " is not clockwise (signed area " + number_text(a) + ")");
         };
         check_ring(r.outer, "outer ring", true);
         for (std::size_t k = 0; k < r.holes.size(); ++k) {
@@ -173,7 +160,7 @@ void check_rings(const Layer& layer, std::vector<std::string>& out) {
             if (r.outer.size() < 3) continue;
             for (Vec2 p : r.holes[k])
                 if (!point_in_ring(p, r.outer)) {
-                    out.push_back(where + " " + what + " has the point " + fmt(p) + " outside its outer ring");
+                    out.push_back(where + " " + what + " has the point " + point_text(p) + " outside its outer ring");
                     break;
                 }
         }
@@ -231,8 +218,8 @@ Pairing pair_regions(const Layer& layer, const ExactSection& exact, double toler
             if (d < best) best = d, best_j = j;
         }
         if (best == kInf) {
-            p.problems.push_back("spurious region " + std::to_string(i) + " (area " + fmt(region_area(got)) +
-                                 ", first point " + (got.outer.empty() ? std::string("-") : fmt(got.outer[0])) +
+            p.problems.push_back("spurious region " + std::to_string(i) + " (area " + number_text(region_area(got)) +
+                                 ", first point " + (got.outer.empty() ? std::string("-") : point_text(got.outer[0])) +
                                  "): the exact section has no region");
             continue;
         }
@@ -252,7 +239,7 @@ Pairing pair_regions(const Layer& layer, const ExactSection& exact, double toler
                 p.required_touches.push_back(want.thin->feature);
                 p.vanished_area += want.area();
             } else {
-                p.problems.push_back("missing region: " + want.description + " (area " + fmt(want.area()) +
+                p.problems.push_back("missing region: " + want.description + " (area " + number_text(want.area()) +
                                      "): no output region is near it");
             }
             continue;
@@ -261,7 +248,7 @@ Pairing pair_regions(const Layer& layer, const ExactSection& exact, double toler
         p.expected_area += want.area();
         if (got.size() > 1) {
             std::string areas;
-            for (std::size_t i : got) areas += (areas.empty() ? "" : ", ") + fmt(region_area(layer.regions[i]));
+            for (std::size_t i : got) areas += (areas.empty() ? "" : ", ") + number_text(region_area(layer.regions[i]));
             p.problems.push_back("region " + want.description + " came out as " + std::to_string(got.size()) +
                                  " regions (areas " + areas + ")");
             for (const ExactHole& h : want.holes) p.present_loops.push_back(&h.loop);
@@ -306,8 +293,8 @@ void check_touches(const Layer& layer, const ExactSection& exact, double toleran
         }
         out.push_back("unexpected " + describe(got) +
                       (nearest.empty() ? std::string()
-                                       : " (nearest expected: " + nearest + ", " + fmt(best) + " mm away, τ=" +
-                                             fmt(tolerance) + ")"));
+                                       : " (nearest expected: " + nearest + ", " + number_text(best) + " mm away, τ=" +
+                                             number_text(tolerance) + ")"));
     }
     for (std::size_t k = 0; k < required.size(); ++k)
         if (!required_found[k]) out.push_back("missing " + required[k].describe());
@@ -428,18 +415,18 @@ std::vector<std::string> compare_layer(const Layer& layer, const ExactSection& e
     if (!rings.empty() && !pairing.present_loops.empty()) {
         const Hausdorff h = hausdorff(rings, pairing.present_loops, tolerance / 10);
         if (h.output_to_exact > tolerance)
-            out.push_back("Hausdorff distance " + fmt(h.output_to_exact) + " > τ=" + fmt(tolerance) +
-                          ": output point " + fmt(h.worst_output_point) + " is that far from every exact curve");
+            out.push_back("Hausdorff distance " + number_text(h.output_to_exact) + " > τ=" + number_text(tolerance) +
+                          ": output point " + point_text(h.worst_output_point) + " is that far from every exact curve");
         if (h.exact_to_output > tolerance)
-            out.push_back("Hausdorff distance " + fmt(h.exact_to_output) + " > τ=" + fmt(tolerance) +
-                          ": exact curve point " + fmt(h.worst_exact_point) + " is that far from every output ring");
+            out.push_back("Hausdorff distance " + number_text(h.exact_to_output) + " > τ=" + number_text(tolerance) +
+                          ": exact curve point " + point_text(h.worst_exact_point) + " is that far from every output ring");
     }
     double got_area = 0;
     for (const Region& r : layer.regions) got_area += region_area(r);
     const double band = band_area(pairing.present_loops, tolerance) + pairing.vanished_area;
     if (std::abs(got_area - pairing.expected_area) > band)
-        out.push_back("area " + fmt(got_area) + " differs from the exact " + fmt(pairing.expected_area) + " by " +
-                      fmt(std::abs(got_area - pairing.expected_area)) + " > the τ-band's area " + fmt(band));
+        out.push_back("area " + number_text(got_area) + " differs from the exact " + number_text(pairing.expected_area) + " by " +
+                      number_text(std::abs(got_area - pairing.expected_area)) + " > the τ-band's area " + number_text(band));
     return out;
 }
 
