@@ -26,7 +26,9 @@ lamina_apply_warnings(bench_compare)
 if(TARGET lamina_cad_import)
   find_package(OpenCASCADE REQUIRED)
   file(GLOB compare_cad_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cad/*.cpp")
-  add_library(lamina_compare_cad STATIC ${compare_cad_sources})
+  # OpenCASCADE's reading and sections, shared with tests/daemon/cad_import.
+  add_library(lamina_compare_cad STATIC ${compare_cad_sources}
+    ${PROJECT_SOURCE_DIR}/tests/daemon/cad_import/support/occt_reference.cpp)
   target_include_directories(lamina_compare_cad PUBLIC ${PROJECT_SOURCE_DIR})
   target_include_directories(lamina_compare_cad SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
   target_link_libraries(lamina_compare_cad PUBLIC lamina_compare lamina_cad_import

@@ -2,28 +2,20 @@
 #include "bench/compare/cad/occt_shape.hpp"
 
 #include "bench/compare/lib/clipper_rings.hpp"
+#include "tests/daemon/cad_import/support/occt_reference.hpp"
 
-#include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
-#include <BRepAlgoAPI_Section.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
-#include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
-#include <GCPnts_QuasiUniformDeflection.hxx>
-#include <IGESControl_Reader.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Poly_Triangulation.hxx>
-#include <STEPControl_Reader.hxx>
-#include <ShapeAnalysis_FreeBounds.hxx>
 #include <TopExp_Explorer.hxx>
-#include <TopTools_HSequenceOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Face.hxx>
-#include <TopoDS_Wire.hxx>
 #include <gp_Pln.hxx>
 #include <polyclipping/clipper.hpp>
 
@@ -34,53 +26,14 @@
 namespace lamina::compare {
 namespace {
 
-using Loop = std::vector<Vec2>;
+using occt_reference::Loop;
 constexpr double kPlanarSide = 2e-4;  // the closure at a planar height: sections this far below and above
 constexpr double kTouchArtifact = 0.01;  // mm²: see OcctShape::section
-
-// The points of one edge within `chord`, in the wire's direction.
-std::vector<Vec2> edge_points(const TopoDS_Edge& edge, double chord) {
-    BRepAdaptor_Curve curve(edge);
-    GCPnts_QuasiUniformDeflection points(curve, chord);
-    std::vector<Vec2> run;
-    for (int k = 1; k <= points.NbPoints(); ++k) run.push_back({points.Value(k).X(), points.Value(k).Y()});
-    if (edge.Orientation() == TopAbs_REVERSED) std::reverse(run.begin(), run.end());
-    return run;
-}
-
-// OpenCASCADE's section of one solid at z, as closed polylines.
-std::vector<Loop> section_loops(const TopoDS_Shape& solid, double z, double chord) {
-    BRepAlgoAPI_Section section(solid, gp_Pln(gp_Pnt(0, 0, z), gp::DZ()), Standard_False);
-    section.SetNonDestructive(Standard_True);
-    section.ComputePCurveOn1(Standard_False);
-    // The intersection lines as OpenCASCADE walks them (points on the face
-    // and the plane): its B-spline approximation of them can be off, e.g. a
-    // chord 0.03 mm from boxed_sphere's corner blend at z = -3.52.
-    section.Approximation(Standard_False);
-    section.Build();
-    std::vector<Loop> loops;
-    if (!section.IsDone()) return loops;
-    Handle(TopTools_HSequenceOfShape) edges = new TopTools_HSequenceOfShape;
-    for (TopExp_Explorer e(section.Shape(), TopAbs_EDGE); e.More(); e.Next()) edges->Append(e.Current());
-    if (edges->IsEmpty()) return loops;
-    Handle(TopTools_HSequenceOfShape) wires;
-    ShapeAnalysis_FreeBounds::ConnectEdgesToWires(edges, 1e-5, Standard_False, wires);
-    if (wires.IsNull()) return loops;
-    for (int i = 1; i <= wires->Length(); ++i) {
-        Loop loop;
-        for (BRepTools_WireExplorer e(TopoDS::Wire(wires->Value(i))); e.More(); e.Next()) {
-            const std::vector<Vec2> run = edge_points(e.Current(), chord);
-            loop.insert(loop.end(), run.begin(), run.end());
-        }
-        if (loop.size() >= 3) loops.push_back(loop);
-    }
-    return loops;
-}
 
 // The material of one solid at z: its loops filled even-odd.
 ClipperLib::Paths solid_material(const TopoDS_Shape& solid, double z, double chord) {
     ClipperLib::Clipper fill;
-    for (const Loop& l : section_loops(solid, z, chord)) fill.AddPath(to_clipper(l), ClipperLib::ptSubject, true);
+    for (const Loop& l : occt_reference::section_loops(solid, z, chord)) fill.AddPath(to_clipper(l), ClipperLib::ptSubject, true);
     ClipperLib::Paths filled;
     fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
     return filled;
@@ -129,14 +82,7 @@ bool horizontal_plane(const TopoDS_Face& face, double& z) {
 // A planar face's area in the plane: its wires' loops filled even-odd.
 ClipperLib::Paths face_area(const TopoDS_Face& face, double chord) {
     ClipperLib::Clipper fill;
-    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
-        Loop loop;
-        for (BRepTools_WireExplorer e(TopoDS::Wire(w.Current()), face); e.More(); e.Next()) {
-            const std::vector<Vec2> run = edge_points(e.Current(), chord);
-            loop.insert(loop.end(), run.begin(), run.end());
-        }
-        if (loop.size() >= 3) fill.AddPath(to_clipper(loop), ClipperLib::ptSubject, true);
-    }
+    for (const Loop& loop : occt_reference::face_loops(face, chord)) fill.AddPath(to_clipper(loop), ClipperLib::ptSubject, true);
     ClipperLib::Paths filled;
     fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
     return filled;
@@ -151,14 +97,7 @@ struct OcctShape::Impl {
 
 OcctShape::OcctShape(const std::string& path) : impl_(std::make_unique<Impl>()) {
     Message::DefaultMessenger()->ChangePrinters().Clear();
-    std::unique_ptr<XSControl_Reader> reader;
-    if (path.ends_with(".iges") || path.ends_with(".igs") || path.ends_with(".IGES") || path.ends_with(".IGS"))
-        reader = std::make_unique<IGESControl_Reader>();
-    else
-        reader = std::make_unique<STEPControl_Reader>();
-    if (reader->ReadFile(path.c_str()) != IFSelect_RetDone || reader->TransferRoots() == 0)
-        throw std::runtime_error("OpenCASCADE cannot read '" + path + "'");
-    impl_->shape = reader->OneShape();
+    impl_->shape = occt_reference::read_shape(path);
     for (TopExp_Explorer e(impl_->shape, TopAbs_SOLID); e.More(); e.Next()) impl_->solids.push_back(e.Current());
     if (impl_->solids.empty()) impl_->solids.push_back(impl_->shape);
 }

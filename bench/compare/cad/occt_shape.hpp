@@ -1,6 +1,7 @@
 // The shared STEP models as OpenCASCADE sees them, for the comparison: the
 // exact answer at a height is OpenCASCADE's plane section of the shape
-// (BRepAlgoAPI_Section, as tests/daemon/cad_import does it), discretised far
+// (BRepAlgoAPI_Section, through tests/daemon/cad_import/support/
+// occt_reference, as the import tests take it), discretised far
 // below the tolerance, filled per solid (even-odd) and united over solids;
 // at the height of a horizontal planar face it is the closure of the section
 // (the union of the sections just below and just above) with the regions

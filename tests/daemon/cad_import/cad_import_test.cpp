@@ -17,7 +17,6 @@
 #include <IGESData_GlobalSection.hxx>
 #include <IGESData_IGESModel.hxx>
 #include <Interface_Static.hxx>
-#include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -32,6 +31,7 @@
 
 #include "core/error.hpp"
 #include "core/nurbs/surface_eval.hpp"
+#include "tests/daemon/cad_import/support/occt_reference.hpp"
 
 namespace lamina {
 namespace {
@@ -58,23 +58,12 @@ int count(const TopoDS_Shape& shape, TopAbs_ShapeEnum kind) {
     return n;
 }
 
-TopoDS_Shape occt_read(const std::string& path) {
-    std::unique_ptr<XSControl_Reader> reader;
-    if (path.ends_with(".iges") || path.ends_with(".igs"))
-        reader = std::make_unique<IGESControl_Reader>();
-    else
-        reader = std::make_unique<STEPControl_Reader>();
-    EXPECT_EQ(reader->ReadFile(path.c_str()), IFSelect_RetDone);
-    reader->TransferRoots();
-    return reader->OneShape();
-}
-
 TEST(CadImport, SharedStepModelsHaveTheSolidsAndFacesOpenCascadeReports) {
     for (const char* file : {"occt_screw.step", "occt_linkrods.step", "axom_boxed_sphere.step",
                              "pythonocc_as1-oc-214.stp"}) {
         SCOPED_TRACE(file);
         const std::string path = kShared + file;
-        const TopoDS_Shape reference = occt_read(path);
+        const TopoDS_Shape reference = occt_reference::read_shape(path);
         const CadImport imported = import_cad_file(path);
         ASSERT_EQ(static_cast<int>(imported.model.bodies.size()), count(reference, TopAbs_SOLID));
         int faces = 0;
@@ -97,7 +86,7 @@ TEST(CadImport, TrimLoopsFollowTheSolidsEdgesEvenWhereTheFilesPcurvesStray) {
     const std::string path = kShared + "axom_boxed_sphere.step";
     const double chord = 0.002;
     const CadImport imported = import_cad_file(path, {chord});
-    const TopoDS_Shape shape = occt_read(path);
+    const TopoDS_Shape shape = occt_reference::read_shape(path);
     TopExp_Explorer solid(shape, TopAbs_SOLID);
     ASSERT_TRUE(solid.More());
     const Body& body = imported.model.bodies.at(0);
@@ -139,7 +128,7 @@ TEST(CadImport, IgesSurfaceModelsAreSewnIntoBodies) {
     for (const char* file : {"occt_hammer.iges", "occt_bearing.iges"}) {
         SCOPED_TRACE(file);
         const std::string path = kShared + file;
-        const TopoDS_Shape reference = occt_read(path);
+        const TopoDS_Shape reference = occt_reference::read_shape(path);
         const CadImport imported = import_cad_file(path);
         ASSERT_FALSE(imported.model.bodies.empty());
         int faces = 0;

@@ -8,22 +8,11 @@
 // the closure of the cross-section — the union of the sections a hair below
 // and above and of the faces in the plane themselves — and every region that
 // holds such a face is flagged planar.
-#include <BRepAlgoAPI_Section.hxx>
-#include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <Bnd_Box.hxx>
-#include <GCPnts_QuasiUniformDeflection.hxx>
-#include <IGESControl_Reader.hxx>
-#include <STEPControl_Reader.hxx>
-#include <ShapeAnalysis_FreeBounds.hxx>
 #include <TopExp_Explorer.hxx>
-#include <TopTools_HSequenceOfShape.hxx>
 #include <TopoDS.hxx>
-#include <TopoDS_Edge.hxx>
-#include <TopoDS_Wire.hxx>
-#include <BRepTools_WireExplorer.hxx>
-#include <gp_Pln.hxx>
 #include <gtest/gtest.h>
 #include <polyclipping/clipper.hpp>
 
@@ -34,56 +23,13 @@
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/patch_index.hpp"
 #include "daemon/cad_import/cad_import.hpp"
+#include "tests/daemon/cad_import/support/occt_reference.hpp"
 
 namespace lamina {
 namespace {
 
 using Loop = std::vector<Vec2>;
 constexpr double kScale = 1e6;  // Clipper integer units per mm
-
-TopoDS_Shape occt_read(const std::string& path) {
-    std::unique_ptr<XSControl_Reader> reader;
-    if (path.ends_with(".iges") || path.ends_with(".igs"))
-        reader = std::make_unique<IGESControl_Reader>();
-    else
-        reader = std::make_unique<STEPControl_Reader>();
-    reader->ReadFile(path.c_str());
-    reader->TransferRoots();
-    return reader->OneShape();
-}
-
-// OpenCASCADE's section of one solid at z, as closed polylines.
-std::vector<Loop> occt_section(const TopoDS_Shape& solid, double z, double chord) {
-    BRepAlgoAPI_Section section(solid, gp_Pln(gp_Pnt(0, 0, z), gp::DZ()), Standard_False);
-    section.SetNonDestructive(Standard_True);
-    section.ComputePCurveOn1(Standard_False);
-    // The intersection lines as OpenCASCADE walks them (points exactly on the
-    // face and the plane): its B-spline approximation of them can fail, e.g.
-    // on boxed_sphere's corner blend at z = -3.52 it is a straight chord
-    // 0.03 mm off the true curve.
-    section.Approximation(Standard_False);
-    section.Build();
-    Handle(TopTools_HSequenceOfShape) edges = new TopTools_HSequenceOfShape;
-    for (TopExp_Explorer e(section.Shape(), TopAbs_EDGE); e.More(); e.Next()) edges->Append(e.Current());
-    std::vector<Loop> loops;
-    if (edges->IsEmpty()) return loops;
-    Handle(TopTools_HSequenceOfShape) wires;
-    ShapeAnalysis_FreeBounds::ConnectEdgesToWires(edges, 1e-5, Standard_False, wires);
-    if (wires.IsNull()) return loops;
-    for (int i = 1; i <= wires->Length(); ++i) {
-        Loop loop;
-        for (BRepTools_WireExplorer e(TopoDS::Wire(wires->Value(i))); e.More(); e.Next()) {
-            BRepAdaptor_Curve curve(e.Current());
-            GCPnts_QuasiUniformDeflection points(curve, chord);
-            std::vector<Vec2> run;
-            for (int k = 1; k <= points.NbPoints(); ++k) run.push_back({points.Value(k).X(), points.Value(k).Y()});
-            if (e.Current().Orientation() == TopAbs_REVERSED) std::reverse(run.begin(), run.end());
-            loop.insert(loop.end(), run.begin(), run.end());
-        }
-        if (loop.size() >= 3) loops.push_back(loop);
-    }
-    return loops;
-}
 
 // The bounding box of a Clipper loop, in mm.
 Box2 bounds(const ClipperLib::Path& loop) {
@@ -194,7 +140,7 @@ TEST_P(CadSection, RegionsAgreeWithOpenCascadeAtTenHeights) {
     const Case c = GetParam();
     const std::string path = std::string(LAMINA_SHARED_DIR "/models/") + c.file;
     const CadImport imported = import_cad_file(path, {c.tolerance / 10});
-    const TopoDS_Shape shape = occt_read(path);
+    const TopoDS_Shape shape = occt_reference::read_shape(path);
     std::vector<TopoDS_Shape> solids;
     for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) solids.push_back(e.Current());
     ASSERT_FALSE(solids.empty()) << "the oracle needs solids";
@@ -212,7 +158,7 @@ TEST_P(CadSection, RegionsAgreeWithOpenCascadeAtTenHeights) {
         const double z = z0 + (z1 - z0) * (k + 0.5 + 0.0137) / 10.25;
         SCOPED_TRACE("z = " + std::to_string(z));
         std::vector<std::vector<Loop>> per_solid;
-        for (const TopoDS_Shape& s : solids) per_solid.push_back(occt_section(s, z, c.tolerance / 20));
+        for (const TopoDS_Shape& s : solids) per_solid.push_back(occt_reference::section_loops(s, z, c.tolerance / 20));
         const ClipperLib::Paths exact = exact_union(per_solid, c.tolerance);
         const Layer layer = slice_layer(index, z, settings);
         ClipperLib::Paths lamina;
@@ -239,24 +185,6 @@ bool horizontal_plane(const TopoDS_Face& face, double& z) {
     if (std::abs(plane.Axis().Direction().Z()) < 1 - 1e-9) return false;
     z = plane.Location().Z();
     return true;
-}
-
-// A planar face's loops in the plane (its wires through their 3D edges).
-std::vector<Loop> face_loops(const TopoDS_Face& face, double chord) {
-    std::vector<Loop> loops;
-    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
-        Loop loop;
-        for (BRepTools_WireExplorer e(TopoDS::Wire(w.Current())); e.More(); e.Next()) {
-            BRepAdaptor_Curve curve(e.Current());
-            GCPnts_QuasiUniformDeflection points(curve, chord);
-            std::vector<Vec2> run;
-            for (int k = 1; k <= points.NbPoints(); ++k) run.push_back({points.Value(k).X(), points.Value(k).Y()});
-            if (e.Current().Orientation() == TopAbs_REVERSED) std::reverse(run.begin(), run.end());
-            loop.insert(loop.end(), run.begin(), run.end());
-        }
-        if (loop.size() >= 3) loops.push_back(loop);
-    }
-    return loops;
 }
 
 // Heights are the model's horizontal-face heights; `only` keeps those listed
@@ -289,7 +217,7 @@ TEST_P(CadPlanarSection, PlanarFacesInTheSlicePlaneGiveTheirPlanarRegion) {
     const PlanarCase c = GetParam();
     const std::string path = std::string(LAMINA_SHARED_DIR "/models/") + c.file;
     const CadImport imported = import_cad_file(path, {c.tolerance / 10});
-    const TopoDS_Shape shape = occt_read(path);
+    const TopoDS_Shape shape = occt_reference::read_shape(path);
     std::vector<TopoDS_Shape> solids;
     for (TopExp_Explorer e(shape, TopAbs_SOLID); e.More(); e.Next()) solids.push_back(e.Current());
     std::vector<std::pair<double, TopoDS_Face>> flat;
@@ -319,11 +247,11 @@ TEST_P(CadPlanarSection, PlanarFacesInTheSlicePlaneGiveTheirPlanarRegion) {
         SCOPED_TRACE("z = " + std::to_string(z));
         std::vector<std::vector<Loop>> pieces;
         for (const TopoDS_Shape& s : solids)
-            for (double at : {z - hair, z + hair}) pieces.push_back(occt_section(s, at, c.tolerance / 20));
+            for (double at : {z - hair, z + hair}) pieces.push_back(occt_reference::section_loops(s, at, c.tolerance / 20));
         ClipperLib::Paths faces_in_plane;
         for (const auto& [fz, face] : flat) {
             if (std::abs(fz - z) > 1e-6) continue;
-            pieces.push_back(face_loops(face, c.tolerance / 20));
+            pieces.push_back(occt_reference::face_loops(face, c.tolerance / 20));
             const ClipperLib::Paths one = exact_union({pieces.back()}, c.tolerance);
             faces_in_plane.insert(faces_in_plane.end(), one.begin(), one.end());
         }

@@ -20,7 +20,6 @@
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
 #include <BRep_Builder.hxx>
-#include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <TopExp_Explorer.hxx>
@@ -39,6 +38,7 @@
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/patch_index.hpp"
 #include "daemon/cad_import/cad_import.hpp"
+#include "tests/daemon/cad_import/support/occt_reference.hpp"
 
 namespace lamina {
 namespace {
@@ -126,14 +126,6 @@ std::string write_step(const TopoDS_Shape& shape, const std::string& name) {
     EXPECT_EQ(writer.Transfer(shape, STEPControl_AsIs), IFSelect_RetDone);
     EXPECT_EQ(writer.Write(path.c_str()), IFSelect_RetDone);
     return path;
-}
-
-// What OpenCASCADE itself reads back from the file.
-TopoDS_Shape occt_read(const std::string& path) {
-    STEPControl_Reader reader;
-    EXPECT_EQ(reader.ReadFile(path.c_str()), IFSelect_RetDone);
-    reader.TransferRoots();
-    return reader.OneShape();
 }
 
 int count(const TopoDS_Shape& shape, TopAbs_ShapeEnum kind) {
@@ -258,7 +250,7 @@ class StepRoundTripLayers : public ::testing::TestWithParam<RoundTrip> {};
 TEST_P(StepRoundTripImport, KeepsEverySolidAndFaceOpenCascadeReports) {
     const RoundTrip& c = GetParam();
     const std::string path = write_step(c.occt(), c.name);
-    const TopoDS_Shape reference = occt_read(path);
+    const TopoDS_Shape reference = occt_reference::read_shape(path);
     const CadImport imported = import_cad_file(path, {kTau / 10});
     ASSERT_EQ(static_cast<int>(imported.model.bodies.size()), count(reference, TopAbs_SOLID));
     EXPECT_EQ(imported.model.bodies.size(), c.native().bodies.size()) << "bodies of the native model";
