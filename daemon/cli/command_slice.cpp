@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/gcode/print_job.hpp"
 #include "core/gcode/profile.hpp"
+#include "core/gcode/setting_keys.hpp"
 #include "core/slice/layer_json.hpp"
 #include "core/slice/layer_slicer.hpp"
 #include "core/slice/layer_svg.hpp"
@@ -76,8 +77,12 @@ SliceRequest parse_request(const std::vector<std::string>& args) {
     if (r.settings.tolerance_mm < kMinTolerance || r.settings.tolerance_mm > kMaxTolerance)
         throw UsageError("--tolerance: " + number(r.settings.tolerance_mm) + " mm is outside " +
                          number(kMinTolerance) + " ... " + number(kMaxTolerance) + " mm");
-    if (!(r.settings.layer_height_mm > 0))
-        throw UsageError("--layer-height: " + number(r.settings.layer_height_mm) + " mm must be > 0");
+    // The range a print profile allows: a height of 1e-5 mm would ask for
+    // millions of layers and seem to hang.
+    const SettingKey& height = *find_setting_key("layer_height_mm");
+    if (!(r.settings.layer_height_mm >= height.min && r.settings.layer_height_mm <= height.max))
+        throw UsageError("--layer-height: " + number(r.settings.layer_height_mm) + " mm is outside " +
+                         number(height.min) + " ... " + number(height.max) + " mm");
     for (const std::string& z : a.all("--at")) r.at.push_back(Arguments::parse_number(z, "--at"));
     r.from = a.number("--from");
     r.to = a.number("--to");

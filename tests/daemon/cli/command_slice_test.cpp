@@ -119,7 +119,10 @@ TEST(CommandSlice, BadUsageExitsTwoNamingTheOption) {
     EXPECT_TRUE(contains(tolerance.err, "--tolerance: 1 mm is outside 0.005 ... 0.2 mm")) << tolerance.err;
     const test::RunResult height = run_lamina("slice " + model + " --layer-height 0");
     EXPECT_EQ(height.exit_status, 2);
-    EXPECT_TRUE(contains(height.err, "--layer-height")) << height.err;
+    EXPECT_TRUE(contains(height.err, "--layer-height: 0 mm is outside 0.04 ... 1.2 mm")) << height.err;
+    const test::RunResult thin = run_lamina("slice " + model + " --layer-height 0.00001");
+    EXPECT_EQ(thin.exit_status, 2);
+    EXPECT_TRUE(contains(thin.err, "--layer-height: 1e-05 mm is outside 0.04 ... 1.2 mm")) << thin.err;
     const test::RunResult range = run_lamina("slice " + model + " --from 5 --to 1");
     EXPECT_EQ(range.exit_status, 2);
     EXPECT_TRUE(contains(range.err, "--from 5 is above --to 1")) << range.err;
