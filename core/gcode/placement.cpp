@@ -24,7 +24,14 @@ Placement place_on_bed(const Box3& bounds, const PrintSettings& s) {
     Placement p;
     p.model_zmin = bounds.min.z;
     // As many layers as slicing planes z = zmin + (i + ½)·h inside the model.
-    p.layer_count = std::max(1, static_cast<int>(std::floor(size.z / h + 0.5 + 1e-9)));
+    p.layer_count = static_cast<int>(std::floor(size.z / h + 0.5 + 1e-9));
+    if (p.layer_count < 1) {
+        // No plane cuts it: nothing but the skirt would be printed. A part a
+        // few hundredths of a millimetre tall is usually drawn in other units.
+        throw InputError("model is " + format_number(size.z, 4) + " mm tall, less than half a layer (" +
+                         mm(h) + " mm): no layer would cut it (model bounds " + model +
+                         "; is it drawn in other units?)");
+    }
     const double top = p.layer_count * h;
     if (size.x > s.bed_x_mm || size.y > s.bed_y_mm || top > s.max_z_mm + 1e-9) {
         throw InputError("model does not fit printer '" + s.printer_name + "': model bounds " + model +

@@ -172,6 +172,14 @@ int run(const std::vector<std::string>& args) {
     for (const std::string& w : import_warnings) std::cerr << "lamina slice: warning: " << w << "\n";
     const PatchIndex index = PatchIndex::build(model, request.settings);
     const std::vector<double> heights = slicing_heights(request, index);
+    std::size_t own_warnings = 0;
+    if (heights.empty() && request.at.empty() && !request.gcode_path && !index.bounds().empty() &&
+        layer_heights(index.bounds(), request.settings).empty()) {
+        std::cerr << "lamina slice: warning: the model is " << number(index.bounds().size().z)
+                  << " mm tall, less than half a layer (" << number(request.settings.layer_height_mm)
+                  << " mm): no layer cuts it (is it drawn in other units?)\n";
+        ++own_warnings;
+    }
 
     std::vector<LayerOutput> outputs;
     std::vector<Layer> kept_layers;  // for the contours file, written once at the end
@@ -213,7 +221,7 @@ int run(const std::vector<std::string>& args) {
 
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "lamina slice: " << request.model_path << ": " << totals.layers << " layers, " << totals.regions
-              << " regions, " << totals.touches << " touches, " << totals.warnings + import_warnings.size()
+              << " regions, " << totals.touches << " touches, " << totals.warnings + import_warnings.size() + own_warnings
               << " warnings, " << number(seconds) << " s (tolerance " << number(request.settings.tolerance_mm)
               << " mm, layer height " << number(request.settings.layer_height_mm) << " mm, " << index.bezier_patch_count()
               << " Bezier patches)\n";

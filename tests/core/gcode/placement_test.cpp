@@ -50,6 +50,18 @@ TEST(Placement, SkirtMustFitToo) {
     EXPECT_NO_THROW(place_on_bed({{0, 0, 0}, {245, 30, 20}}, s));
 }
 
+// occt_bearing.iges is 0.10 x 0.12 x 0.031 mm: no layer of 0.2 mm cuts it.
+TEST(Placement, ModelThinnerThanHalfALayerIsRefusedWithItsHeight) {
+    try {
+        place_on_bed({{0, 0, 0}, {0.1, 0.12, 0.0313}}, bed_250_210());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "model is 0.0313 mm tall, less than half a layer (0.2 mm): no layer would cut it "
+                               "(model bounds 0.1 x 0.12 x 0.03 mm; is it drawn in other units?)");
+    }
+    EXPECT_EQ(place_on_bed({{0, 0, 0}, {10, 10, 0.1}}, bed_250_210()).layer_count, 1);
+}
+
 TEST(Placement, EmptyModelIsRefused) { EXPECT_THROW(place_on_bed(Box3{}, bed_250_210()), InputError); }
 
 }  // namespace

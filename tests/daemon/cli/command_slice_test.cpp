@@ -100,6 +100,38 @@ TEST(CommandSlice, ARangeOutsideTheModelGivesNoLayersButSucceeds) {
     EXPECT_TRUE(contains(r.err, "0 layers, 0 regions")) << r.err;
 }
 
+// An ASCII STL of the box [0, x] × [0, y] × [0, z], faces wound outward.
+std::string box_stl(double x, double y, double z) {
+    const double c[8][3] = {{0, 0, 0}, {x, 0, 0}, {x, y, 0}, {0, y, 0}, {0, 0, z}, {x, 0, z}, {x, y, z}, {0, y, z}};
+    const int faces[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                              {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+    std::string out = "solid box\n";
+    for (const auto& f : faces) {
+        out += " facet normal 0 0 0\n  outer loop\n";
+        for (int v : f)
+            out += "   vertex " + std::to_string(c[v][0]) + " " + std::to_string(c[v][1]) + " " +
+                   std::to_string(c[v][2]) + "\n";
+        out += "  endloop\n endfacet\n";
+    }
+    return out + "endsolid box\n";
+}
+
+// A part drawn in other units (occt_bearing.iges is 0.031 mm tall): no layer
+// cuts it. Slicing says so; printing it is refused, naming its height.
+TEST(CommandSlice, AModelThinnerThanHalfALayerIsNamedNotSilentlyEmpty) {
+    test::TemporaryDirectory dir;
+    const std::string thin = dir.write("thin.stl", box_stl(0.1, 0.12, 0.03));
+    const test::RunResult r = run_lamina("slice " + quoted(thin));
+    EXPECT_EQ(r.exit_status, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "warning: the model is 0.03 mm tall, less than half a layer (0.2 mm): no layer cuts it"))
+        << r.err;
+    EXPECT_TRUE(contains(r.err, "0 layers, 0 regions, 0 touches, 1 warnings")) << r.err;
+    const test::RunResult print = run_lamina("slice " + quoted(thin) + " -o " + quoted((dir.path() / "thin.gcode").string()));
+    EXPECT_EQ(print.exit_status, 2) << print.err;
+    EXPECT_TRUE(contains(print.err, "model is 0.03 mm tall, less than half a layer (0.2 mm)")) << print.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "thin.gcode"));
+}
+
 TEST(CommandSlice, ABadModelExitsTwoWithOneLineNamingIt) {
     test::TemporaryDirectory dir;
     const std::string broken = dir.write("broken.json", R"({"format": "lamina-nurbs", "version": 1, "bodies": [)");
