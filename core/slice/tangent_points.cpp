@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/nurbs/knot_vector.hpp"
 #include "core/slice/layer_samples.hpp"
 #include "core/slice/patch_grid.hpp"
 
@@ -69,11 +70,52 @@ inline bool worth_refining(double h0, double h1, double h2, double reach) {
     return std::abs(extremum) <= reach || std::abs(h1) <= reach;
 }
 
+// Whether the control heights z[a * cols + b] rise (or fall) strictly from
+// each line of the net to the next along b (along_t) or along a, every
+// height of one line beyond every height of the previous one by more than
+// `gap`.
+bool lines_separated(const double* z, int rows, int cols, bool along_t, double gap) {
+    const int lines = along_t ? cols : rows, length = along_t ? rows : cols;
+    auto at = [&](int line, int k) { return along_t ? z[k * cols + line] : z[line * cols + k]; };
+    int direction = 0;  // +1 rising, −1 falling
+    double previous_low = 0, previous_high = 0;
+    for (int line = 0; line < lines; ++line) {
+        double low = at(line, 0), high = low;
+        for (int k = 1; k < length; ++k) {
+            low = std::min(low, at(line, k));
+            high = std::max(high, at(line, k));
+        }
+        if (line > 0) {
+            const int step = low > previous_high + gap ? 1 : high < previous_low - gap ? -1 : 0;
+            if (step == 0 || (direction != 0 && step != direction)) return false;
+            direction = step;
+        }
+        previous_low = low;
+        previous_high = high;
+    }
+    return lines > 1;
+}
+
 }  // namespace
+
+bool height_strictly_monotone(const BezierPatch& piece) {
+    const int rows = piece.rows(), cols = piece.cols();
+    double z[(kMaxDegree + 1) * (kMaxDegree + 1)];
+    for (int k = 0; k < rows * cols; ++k) {
+        const Vec4& c = piece.control_points[static_cast<std::size_t>(k)];
+        if (!(c.w > 0)) return false;
+        z[k] = c.z / c.w;
+    }
+    // 1e-9 mm: far above the rounding of z / w (~1e-14 mm at model sizes),
+    // so the grid's computed heights are strictly monotone too.
+    constexpr double gap = 1e-9;
+    return lines_separated(z, rows, cols, true, gap) || lines_separated(z, rows, cols, false, gap);
+}
 
 void tangent_points(const BezierPatch& piece, double z_plane, const std::vector<double>& heights,
                     int ns, int nt, double tolerance, const std::vector<int>& near,
                     std::vector<Vec2>& out) {
+    if (near.empty() || height_strictly_monotone(piece)) return;  // no touch can lie in it
     auto h = [&](int i, int j) { return heights[static_cast<std::size_t>(i * nt + j)]; };
     // A grid already on the plane shows the touch (a knot line, a border):
     // more samples along it, a rounding error either side of a cell edge,
