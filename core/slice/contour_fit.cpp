@@ -1,9 +1,12 @@
-// Decimation, interpolation (direct solves of the (1, 4, 1)/6 system) and
-// discretisation of contour B-splines.
+// Interpolation (direct solves of the (1, 4, 1)/6 system), the deviation
+// check and the discretisation of contour B-splines; the interpolated subset
+// comes from contour_subset.hpp.
 #include "core/slice/contour_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include "core/slice/contour_subset.hpp"
 
 namespace lamina {
 namespace {
@@ -18,43 +21,12 @@ double point_segment_distance_squared(Vec2 p, Vec2 a, Vec2 b) {
     return dot(d, d);
 }
 
-double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-    return std::sqrt(point_segment_distance_squared(p, a, b));
-}
-
-// Indices of a subset: each span at most max_span long with its skipped
-// points within chord_tolerance of the chord.
-std::vector<std::size_t> decimate(const std::vector<Vec2>& points, bool closed,
-                                  double chord_tolerance, double max_span) {
-    std::size_t n = points.size();
-    std::size_t end = closed ? n : n - 1;  // closed: index n means point 0 again
-    auto at = [&](std::size_t i) { return points[i % n]; };
-    std::vector<std::size_t> chosen{0};
-    std::size_t anchor = 0;
-    const double max_span2 = max_span * max_span;
-    const double chord_tolerance2 = chord_tolerance * chord_tolerance;
-    while (anchor < end) {
-        std::size_t next = anchor + 1;
-        for (std::size_t candidate = anchor + 2; candidate <= end; ++candidate) {
-            const Vec2 span = at(candidate) - at(anchor);
-            if (dot(span, span) > max_span2) break;
-            bool fits = true;
-            for (std::size_t k = anchor + 1; k < candidate && fits; ++k)
-                fits = point_segment_distance_squared(at(k), at(anchor), at(candidate)) <=
-                       chord_tolerance2;
-            if (!fits) break;
-            next = candidate;
-        }
-        if (next < end || !closed) chosen.push_back(next);
-        anchor = next;
-    }
-    if (closed && chosen.size() < static_cast<std::size_t>(min_closed_points) &&
-        n > chosen.size()) {
-        chosen.clear();
-        std::size_t count = std::min<std::size_t>(n, min_closed_points);
-        for (std::size_t k = 0; k < count; ++k) chosen.push_back(k * n / count);
-    }
-    return chosen;
+// Closed subsets keep at least this many points (a tiny loop stays a loop).
+void keep_enough_points(std::size_t n, bool closed, std::vector<std::size_t>& chosen) {
+    if (!closed || chosen.size() >= static_cast<std::size_t>(min_closed_points) || n <= chosen.size()) return;
+    chosen.clear();
+    const std::size_t count = std::min<std::size_t>(n, min_closed_points);
+    for (std::size_t k = 0; k < count; ++k) chosen.push_back(k * n / count);
 }
 
 // Control points P so that (P[i-1] + 4 P[i] + P[i+1]) / 6 = Q[i], cyclic
@@ -173,64 +145,161 @@ Vec2 evaluate_curve(const ContourCurve& curve, double u) {
     return segment_point(curve, i, u - i);
 }
 
-FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance) {
-    FittedContour result;
-    std::size_t n = points.size();
-    // Coarse subset first; finer ones if the curve strays beyond τ/2.
-    const double chord_tolerances[] = {tolerance / 8, tolerance / 32, 0};
-    const double spans[] = {2 * tolerance, tolerance, 0};
-    for (int attempt = 0; attempt < 3; ++attempt) {
-        std::vector<std::size_t> chosen;
-        if (attempt == 2) {
-            for (std::size_t i = 0; i < n; ++i) chosen.push_back(i);
-            if (!closed) chosen.back() = n - 1;
-        } else {
-            chosen = decimate(points, closed, chord_tolerances[attempt], spans[attempt]);
-        }
-        std::vector<Vec2> q;
-        for (std::size_t i : chosen) q.push_back(points[i]);
-        ContourCurve curve = make_curve(q, closed);
-        // Discretise: knots plus subdivision where the chord strays > τ/4.
-        std::vector<Vec2> polyline;
-        std::vector<double> params;
-        int segments = curve_segments(curve);
-        for (int s = 0; s < segments; ++s) {
-            polyline.push_back(q[static_cast<std::size_t>(s)]);
-            params.push_back(s);
-            Vec2 a = q[static_cast<std::size_t>(s)];
-            Vec2 b = q[(static_cast<std::size_t>(s) + 1) % q.size()];
-            // (segment_point(curve, s, x) is evaluate_curve(curve, s + x) for x < 1.)
-            Vec2 middle = segment_point(curve, s, 0.5);
-            if (point_segment_distance(middle, a, b) > tolerance / 4) {
-                for (int k = 1; k < 8; ++k) {
-                    polyline.push_back(segment_point(curve, s, k / 8.0));
-                    params.push_back(s + k / 8.0);
-                }
-            }
-        }
-        if (!closed) polyline.push_back(q.back());
-        // Deviation of every input point from the curve (via a fine polyline per span).
-        double worst_squared = 0;  // the square root once: it keeps the order
-        for (std::size_t c = 0; c + 1 < chosen.size() || (closed && c < chosen.size()); ++c) {
-            std::size_t from = chosen[c];
-            std::size_t to = c + 1 < chosen.size() ? chosen[c + 1] : chosen[0] + n;
-            Vec2 fine[9];
-            for (int k = 0; k < 8; ++k) fine[k] = segment_point(curve, static_cast<int>(c), k / 8.0);
-            fine[8] = evaluate_curve(curve, static_cast<double>(c) + 1);
-            for (std::size_t k = from + 1; k < to; ++k) {
-                double d2 = 1e300;
-                for (int f = 0; f < 8; ++f)
-                    d2 = std::min(d2, point_segment_distance_squared(points[k % n], fine[f], fine[f + 1]));
-                worst_squared = std::max(worst_squared, d2);
-            }
-        }
-        const double worst = std::sqrt(worst_squared);
-        result.curve = std::move(curve);
-        result.polyline = std::move(polyline);
-        result.max_deviation = worst;
-        if (worst <= tolerance / 2) break;
+namespace {
+
+// How far the piece [x0, x1] of segment i strays from its chord (a bound):
+// the offset from the chord's line is a cubic d(t) = t (1 − t) (p + q t) on
+// the piece (zero at both ends, which lie on the line), found from its values
+// at t = 1/3 and 2/3, and |d| <= max t (1 − t) · max(|p|, |p + q|) = max(|p|, |p + q|) / 4.
+// A piece reaching beyond its chord's ends counts as straying by that much.
+double chord_error(const ContourCurve& curve, int i, double x0, double x1) {
+    const Vec2 a = segment_point(curve, i, x0), b = segment_point(curve, i, x1);
+    const Vec2 m1 = segment_point(curve, i, x0 + (x1 - x0) / 3) - a;
+    const Vec2 m2 = segment_point(curve, i, x0 + 2 * (x1 - x0) / 3) - a;
+    const Vec2 chord = b - a;
+    const double length = std::sqrt(dot(chord, chord));
+    if (length <= 0) return 2 * std::sqrt(std::max(dot(m1, m1), dot(m2, m2)));
+    const Vec2 u = chord / length;
+    const double A = 4.5 * cross(u, m1), B = 4.5 * cross(u, m2);
+    double error = std::max(std::abs(2 * A - B), std::abs(2 * B - A)) / 4;
+    for (double t : {dot(u, m1), dot(u, m2)}) error = std::max({error, -t, t - length});
+    return error;
+}
+
+// Pieces of equal parameter length for segment i, each within `limit` of its chord.
+int chord_pieces(const ContourCurve& curve, int i, double limit) {
+    constexpr int max_pieces = 64;
+    const double whole = chord_error(curve, i, 0, 1);
+    if (whole <= limit) return 1;
+    int pieces = std::clamp(static_cast<int>(std::ceil(std::sqrt(whole / limit))), 2, max_pieces);
+    for (;; pieces = std::min(2 * pieces, max_pieces)) {
+        bool fits = true;
+        for (int k = 0; k < pieces && fits; ++k)
+            fits = chord_error(curve, i, static_cast<double>(k) / pieces, static_cast<double>(k + 1) / pieces) <= limit;
+        if (fits || pieces == max_pieces) return pieces;
     }
+}
+
+// The curve through the chosen points, checked against every input point.
+struct CurveCheck {
+    double worst_squared = 0;   // largest squared distance of an input point to the curve
+    std::vector<int> failing;   // spans with a point beyond the limit, or straying from the points
+};
+
+// Each span against its own input points, both ways, through a polyline of
+// 8 pieces of the span (its error from the span is ~1/64 of the span's chord
+// error, far below the limit): every skipped point's distance to that
+// polyline, and every interior polyline vertex's distance to the input
+// polyline between the span's ends. Both nearest pieces are found by a
+// pointer that only moves forward along the span (points and curve run the
+// same way); where it stops short the distance comes out too large, never
+// too small.
+CurveCheck check_curve(const ContourCurve& curve, const std::vector<Vec2>& points,
+                       const std::vector<std::size_t>& chosen, bool closed, double limit) {
+    CurveCheck check;
+    const std::size_t n = points.size(), m = chosen.size();
+    const double limit2 = limit * limit;
+    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
+    const std::size_t spans = closed ? m : m - 1;
+    for (std::size_t s = 0; s < spans; ++s) {
+        const std::size_t from = chosen[s], to = s + 1 < m ? chosen[s + 1] : chosen[0] + n;
+        if (to - from < 2) continue;  // nothing skipped: the curve interpolates both ends
+        Vec2 fine[9];
+        fine[0] = at(from);
+        fine[8] = at(to);
+        for (int k = 1; k < 8; ++k) fine[k] = segment_point(curve, static_cast<int>(s), k / 8.0);
+        double span_worst = 0;
+        int f = 0;
+        for (std::size_t k = from + 1; k < to; ++k) {
+            const Vec2 p = at(k);
+            double d = point_segment_distance_squared(p, fine[f], fine[f + 1]);
+            while (f < 7) {
+                const double next = point_segment_distance_squared(p, fine[f + 1], fine[f + 2]);
+                if (next > d) break;
+                d = next;
+                ++f;
+            }
+            span_worst = std::max(span_worst, d);
+        }
+        double stray = 0;
+        std::size_t g = from;
+        for (int k = 1; k < 8; ++k) {
+            double d = point_segment_distance_squared(fine[k], at(g), at(g + 1));
+            while (g + 1 < to) {
+                const double next = point_segment_distance_squared(fine[k], at(g + 1), at(g + 2));
+                if (next > d) break;
+                d = next;
+                ++g;
+            }
+            stray = std::max(stray, d);
+        }
+        check.worst_squared = std::max(check.worst_squared, span_worst);
+        if (span_worst > limit2 || stray > limit2) check.failing.push_back(static_cast<int>(s));
+    }
+    return check;
+}
+
+FittedContour discretise(ContourCurve curve, const std::vector<Vec2>& q, bool closed, double worst,
+                         double tolerance) {
+    FittedContour result;
+    const int segments = curve_segments(curve);
+    for (int s = 0; s < segments; ++s) {
+        result.polyline.push_back(q[static_cast<std::size_t>(s)]);
+        const int pieces = chord_pieces(curve, s, tolerance / 4);
+        for (int k = 1; k < pieces; ++k)
+            result.polyline.push_back(segment_point(curve, s, static_cast<double>(k) / pieces));
+    }
+    if (!closed) result.polyline.push_back(q.back());
+    result.curve = std::move(curve);
+    result.max_deviation = worst;
     return result;
+}
+
+std::vector<Vec2> chosen_points(const std::vector<Vec2>& points, const std::vector<std::size_t>& chosen) {
+    std::vector<Vec2> q;
+    q.reserve(chosen.size());
+    for (std::size_t i : chosen) q.push_back(points[i]);
+    return q;
+}
+
+}  // namespace
+
+FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance, SpanLength spans_by) {
+    const std::size_t n = points.size();
+    const double limit = tolerance / 2;
+    // First (by curvature) a subset following the curvature, graded at
+    // corners, with the spans that stray split a few times over; then the
+    // short spans (at most 2τ, then τ); last every point.
+    if (spans_by == SpanLength::by_curvature) {
+        std::vector<std::size_t> chosen = chord_subset(points, closed, tolerance / 8, 0);
+        if (closed) balance_closing_span(points, tolerance / 8, chosen);
+        grade_subset(points, closed, 2 * tolerance, chosen);
+        keep_enough_points(n, closed, chosen);
+        for (int round = 0; round < 4; ++round) {
+            std::vector<Vec2> q = chosen_points(points, chosen);
+            ContourCurve curve = make_curve(q, closed);
+            const CurveCheck check = check_curve(curve, points, chosen, closed, limit);
+            if (check.failing.empty())
+                return discretise(std::move(curve), q, closed, std::sqrt(check.worst_squared), tolerance);
+            if (!split_spans(n, closed, check.failing, chosen)) break;
+        }
+    }
+    const double chord_tolerances[] = {tolerance / 8, tolerance / 32};
+    const double spans[] = {2 * tolerance, tolerance};
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        std::vector<std::size_t> chosen = chord_subset(points, closed, chord_tolerances[attempt], spans[attempt]);
+        keep_enough_points(n, closed, chosen);
+        std::vector<Vec2> q = chosen_points(points, chosen);
+        ContourCurve curve = make_curve(q, closed);
+        const CurveCheck check = check_curve(curve, points, chosen, closed, limit);
+        if (check.failing.empty())
+            return discretise(std::move(curve), q, closed, std::sqrt(check.worst_squared), tolerance);
+    }
+    std::vector<std::size_t> every(n);
+    for (std::size_t i = 0; i < n; ++i) every[i] = i;
+    ContourCurve curve = make_curve(points, closed);
+    const CurveCheck check = check_curve(curve, points, every, closed, limit);
+    return discretise(std::move(curve), points, closed, std::sqrt(check.worst_squared), tolerance);
 }
 
 }  // namespace lamina

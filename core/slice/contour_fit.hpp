@@ -22,8 +22,20 @@ struct FittedContour {
     double max_deviation = 0;    // largest distance of an input point to the curve
 };
 
+// How far apart the interpolated points may lie. by_curvature: as far as
+// the skipped points stay within τ/8 of the chord (on a circle of radius R,
+// spans of about √(Rτ): a few hundred points for a ring of a 40 mm sphere at
+// τ = 0.02), graded near corners; the curve is then within τ/2 of every
+// point but between the chosen points may differ from the true section by a
+// few hundredths of τ. short_spans: at most 2τ apart, the curve and its
+// discretisation within a small fraction of that: for contours near another
+// boundary, where the union's answer can hang on a thousandth of τ (two
+// bodies overlapping by 1e-3 mm).
+enum class SpanLength { by_curvature, short_spans };
+
 // points: ordered, at least 2 (3 when closed). tolerance: τ.
-FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance);
+FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance,
+                          SpanLength spans_by = SpanLength::by_curvature);
 
 // The curve at parameter u in [0, segments] (segments = number of spans).
 Vec2 evaluate_curve(const ContourCurve& curve, double u);

@@ -13,6 +13,7 @@
 #include "core/slice/contour_chains.hpp"
 #include "core/slice/contour_fit.hpp"
 #include "core/slice/gap_filling.hpp"
+#include "core/slice/layer_fits.hpp"
 #include "core/slice/layer_samples.hpp"
 #include "core/slice/patch_sampler.hpp"
 #include "core/slice/planar_cells.hpp"
@@ -39,9 +40,7 @@ struct LayerSlicer::Engine {
     // plane; `faces` receives each whole in-plane face's outline rings.
     std::vector<Ring> planar_outlines(const Model& model, double z, double tau,
                                       std::vector<std::vector<Ring>>& faces);
-    void slice_body(int body, Layer& layer, std::vector<Ring>& loops,
-                    std::vector<std::pair<int, Ring>>& body_loops,
-                    std::vector<std::pair<int, Ring>>& open_chains,
+    void slice_body(int body, std::vector<Contour>& layer_contours,
                     std::vector<std::pair<int, Touch>>& touches,
                     std::vector<std::pair<int, Touch>>& speck_touches, SliceDiagnostics* diagnostics);
 };
@@ -100,9 +99,7 @@ bool ring_near(const std::vector<Region>& regions, Vec2 p, double reach) {
 
 }  // namespace
 
-void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& loops,
-                                     std::vector<std::pair<int, Ring>>& body_loops,
-                                     std::vector<std::pair<int, Ring>>& open_chains,
+void LayerSlicer::Engine::slice_body(int body, std::vector<Contour>& layer_contours,
                                      std::vector<std::pair<int, Touch>>& touches,
                                      std::vector<std::pair<int, Touch>>& speck_touches,
                                      SliceDiagnostics* diagnostics) {
@@ -150,16 +147,7 @@ void LayerSlicer::Engine::slice_body(int body, Layer& layer, std::vector<Ring>& 
                 grid.cells()[static_cast<std::size_t>(cell)].state = CellState::repaired_exterior;
         }
     }
-    for (const Contour& contour : contours) {
-        FittedContour fit = fit_contour(contour.points, contour.closed, tau);
-        if (contour.closed) {
-            loops.push_back(fit.polyline);
-            body_loops.emplace_back(body, fit.polyline);
-        } else {
-            open_chains.emplace_back(body, fit.polyline);  // closed along a face in the plane, or warned
-        }
-        layer.curves.push_back(std::move(fit.curve));
-    }
+    for (Contour& contour : contours) layer_contours.push_back(std::move(contour));
     if (diagnostics) {
         for (Cell& cell : grid.cells()) {
             if (cell.state == CellState::empty) cell.state = CellState::exterior;
@@ -214,15 +202,30 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
         diagnostics->sample_count = samples.samples.size();
         diagnostics->active_patch_count = active.size();
     }
-    std::vector<Ring> loops;
-    std::vector<std::pair<int, Ring>> body_loops;
-    std::vector<std::pair<int, Ring>> open_chains;
+    std::vector<Contour> contours;
     std::vector<std::pair<int, Touch>> touches, speck_touches;
-    for (int body : bodies)
-        slice_body(body, layer, loops, body_loops, open_chains, touches, speck_touches, diagnostics);
+    for (int body : bodies) slice_body(body, contours, touches, speck_touches, diagnostics);
 
     std::vector<std::vector<Ring>> planar_faces;
     std::vector<Ring> planar = planar_outlines(model, z, tau, planar_faces);
+    // The fits (fit_layer_contours: short spans near the other boundaries).
+    std::vector<const Ring*> in_plane;
+    for (const Ring& ring : planar) in_plane.push_back(&ring);
+    for (const std::vector<Ring>& face : planar_faces)
+        for (const Ring& ring : face) in_plane.push_back(&ring);
+    std::vector<FittedContour> fits = fit_layer_contours(contours, in_plane, tau);
+    std::vector<Ring> loops;
+    std::vector<std::pair<int, Ring>> body_loops;
+    std::vector<std::pair<int, Ring>> open_chains;
+    for (std::size_t i = 0; i < contours.size(); ++i) {
+        if (contours[i].closed) {
+            loops.push_back(fits[i].polyline);
+            body_loops.emplace_back(contours[i].body, std::move(fits[i].polyline));
+        } else {
+            open_chains.emplace_back(contours[i].body, std::move(fits[i].polyline));  // closed along a face in the plane, or warned
+        }
+        layer.curves.push_back(std::move(fits[i].curve));
+    }
     std::set<int> warned;
     for (const auto& [body, chain] : open_chains) {
         if (auto closed = close_along_planar_face(chain, planar_faces, tau)) {

@@ -1,0 +1,224 @@
+// Chord-limited subsets of a contour's points (the cone of admissible chord
+// directions), their grading at corners and between spans, and span splits.
+#include "core/slice/contour_subset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace lamina {
+namespace {
+
+// The directions from a span's start whose rays pass within the chord
+// tolerance of every point seen so far, each on its near side (positive
+// projection): an angular interval, kept as its clockwise and
+// counter-clockwise bounding unit vectors.
+class ChordCone {
+public:
+    // Whether the ray in direction v (any length) lies within the cone.
+    bool admits(Vec2 v) const {
+        if (!bounded_) return true;
+        return cross(clockwise_, v) >= 0 && cross(v, counter_clockwise_) >= 0;
+    }
+
+    // Narrows the cone to the rays passing within `tolerance` of the point at
+    // offset v (length `length`) from the start. False when it became empty.
+    bool narrow(Vec2 v, double length, double tolerance) {
+        if (length <= tolerance) return true;  // within the tolerance of the start itself
+        const double s = tolerance / length, c = std::sqrt(1 - s * s);
+        const Vec2 u = v / length;
+        const Vec2 ccw{u.x * c - u.y * s, u.x * s + u.y * c};
+        const Vec2 cw{u.x * c + u.y * s, -u.x * s + u.y * c};
+        if (!bounded_) {
+            clockwise_ = cw;
+            counter_clockwise_ = ccw;
+            bounded_ = true;
+            return true;
+        }
+        // Every narrowing point was admitted, so all the bounds lie within a
+        // quarter turn of each other and the cross products order them.
+        if (cross(counter_clockwise_, ccw) < 0) counter_clockwise_ = ccw;
+        if (cross(clockwise_, cw) > 0) clockwise_ = cw;
+        return cross(clockwise_, counter_clockwise_) >= 0;
+    }
+
+private:
+    bool bounded_ = false;
+    Vec2 clockwise_{0, 0}, counter_clockwise_{0, 0};
+};
+
+double length_of(Vec2 v) { return std::sqrt(dot(v, v)); }
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+    const Vec2 ab = b - a;
+    const double length2 = dot(ab, ab);
+    const double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+    return length_of(p - (a + ab * t));
+}
+
+}  // namespace
+
+std::vector<std::size_t> chord_subset(const std::vector<Vec2>& points, bool closed,
+                                      double chord_tolerance, double max_span) {
+    const std::size_t n = points.size();
+    std::vector<std::size_t> chosen{0};
+    if (n < 2) return chosen;
+    const std::size_t end = closed ? n : n - 1;  // closed: index n is point 0 again
+    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
+    const double max_span2 = max_span > 0 ? max_span * max_span : std::numeric_limits<double>::infinity();
+    std::size_t anchor = 0;
+    while (anchor < end) {
+        const Vec2 start = at(anchor);
+        ChordCone cone;
+        // The candidate end must lie at least as far from the start as every
+        // skipped point, so that each projects inside the chord.
+        double farthest2 = 0;
+        std::size_t next = anchor + 1;
+        {
+            const Vec2 v = at(next) - start;
+            const double d2 = dot(v, v);
+            farthest2 = d2;
+            bool open = cone.narrow(v, std::sqrt(d2), chord_tolerance);
+            for (std::size_t candidate = anchor + 2; open && candidate <= end; ++candidate) {
+                const Vec2 w = at(candidate) - start;
+                const double e2 = dot(w, w);
+                if (e2 > max_span2 || e2 < farthest2 || !cone.admits(w)) break;
+                next = candidate;
+                farthest2 = e2;
+                open = cone.narrow(w, std::sqrt(e2), chord_tolerance);
+            }
+        }
+        if (next < end || !closed) chosen.push_back(next);
+        anchor = next;
+    }
+    return chosen;
+}
+
+namespace {
+
+// Distances from a span's start (length `length`) at which to cut it so that
+// its pieces grow from at most `start_piece` at the start and `end_piece` at
+// the end, doubling piece by piece, and the middle piece is no longer than
+// either neighbour's double.
+std::vector<double> graded_cuts(double length, double start_piece, double end_piece) {
+    std::vector<double> from_start, from_end;
+    double left = 0, right = length;
+    for (;;) {
+        const double remaining = right - left, smaller = std::min(start_piece, end_piece);
+        if (remaining <= smaller) break;
+        if (remaining <= 2 * smaller) {
+            from_start.push_back(left + remaining / 2);
+            break;
+        }
+        if (start_piece <= end_piece) {
+            left += start_piece;
+            from_start.push_back(left);
+            start_piece *= 2;
+        } else {
+            right -= end_piece;
+            from_end.push_back(right);
+            end_piece *= 2;
+        }
+    }
+    from_start.insert(from_start.end(), from_end.rbegin(), from_end.rend());
+    return from_start;
+}
+
+}  // namespace
+
+void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_span,
+                  std::vector<std::size_t>& chosen) {
+    const std::size_t n = points.size(), m = chosen.size();
+    const std::size_t spans = closed ? m : m - 1;
+    if (m < 2 || spans < 2) return;
+    auto end_of = [&](std::size_t k) { return k + 1 < m ? chosen[k + 1] : chosen[0] + n; };
+    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
+    std::vector<double> length(spans);
+    for (std::size_t k = 0; k < spans; ++k) length[k] = length_of(at(end_of(k)) - at(chosen[k]));
+    // The longest piece allowed at each vertex: corner_span / θ at a turn of
+    // θ (at least corner_span), and twice the shorter span meeting there
+    // (counted as at least corner_span / 2). Open ends: no limit.
+    const double floor = corner_span / 2;
+    std::vector<double> at_vertex(m, std::numeric_limits<double>::infinity());
+    for (std::size_t v = closed ? 0 : 1; v < (closed ? m : m - 1); ++v) {
+        const std::size_t in = v > 0 ? v - 1 : spans - 1, out = v;
+        const Vec2 a = at(end_of(in)) - at(chosen[in]), b = at(end_of(out)) - at(chosen[out]);
+        const double turn = std::atan2(std::abs(cross(a, b)), dot(a, b));
+        const double corner = corner_span * std::max(1.0, 1 / std::max(turn, 1e-12));
+        at_vertex[v] = std::min(corner, 2 * std::max(std::min(length[in], length[out]), floor));
+    }
+    std::vector<std::size_t> graded;
+    graded.reserve(m);
+    for (std::size_t k = 0; k < spans; ++k) {
+        const std::size_t from = chosen[k], to = end_of(k);
+        graded.push_back(from);
+        const double start_piece = at_vertex[k], end_piece = at_vertex[k + 1 < m ? k + 1 : 0];
+        if (to - from < 2 || length[k] <= std::min(start_piece, end_piece)) continue;
+        // Each cut at the first point at least that far from the span's start.
+        const Vec2 origin = at(from);
+        std::size_t i = from + 1;
+        for (double cut : graded_cuts(length[k], start_piece, end_piece)) {
+            while (i < to && length_of(at(i) - origin) < cut) ++i;
+            if (i >= to) break;
+            if (i != graded.back()) graded.push_back(i);
+        }
+    }
+    if (!closed) graded.push_back(chosen.back());
+    chosen = std::move(graded);
+}
+
+void balance_closing_span(const std::vector<Vec2>& points, double chord_tolerance,
+                          std::vector<std::size_t>& chosen) {
+    const std::size_t n = points.size(), m = chosen.size();
+    if (m < 3) return;
+    const std::size_t first = chosen[m - 2], middle = chosen[m - 1];
+    const Vec2 a = points[first], b = points[0];
+    if (2 * length_of(b - points[middle]) >= length_of(points[middle] - a)) return;  // not short
+    // The last two spans, from chosen[m − 2] round to point 0, split where
+    // the distances to both ends are most nearly equal, if both halves
+    // still hold their points within the chord tolerance.
+    std::size_t best = middle;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t i = first + 1; i < n; ++i) {
+        const double gap = std::abs(length_of(points[i] - a) - length_of(b - points[i]));
+        if (gap < best_gap) {
+            best_gap = gap;
+            best = i;
+        }
+    }
+    auto within = [&](std::size_t from, std::size_t to) {  // to may be n: point 0
+        const Vec2 p = points[from], q = points[to < n ? to : 0];
+        for (std::size_t k = from + 1; k < to; ++k)
+            if (segment_distance(points[k], p, q) > chord_tolerance) return false;
+        return true;
+    };
+    if (within(first, best) && within(best, n)) chosen[m - 1] = best;
+}
+
+bool split_spans(std::size_t point_count, bool closed, const std::vector<int>& spans,
+                 std::vector<std::size_t>& chosen) {
+    const std::size_t m = chosen.size();
+    std::vector<bool> split(m, false);
+    bool any = false;
+    for (int s : spans) {
+        const auto k = static_cast<std::size_t>(s);
+        const std::size_t to = k + 1 < m ? chosen[k + 1] : (closed ? chosen[0] + point_count : chosen[k]);
+        if (to - chosen[k] >= 2) {
+            split[k] = true;
+            any = true;
+        }
+    }
+    if (!any) return false;
+    std::vector<std::size_t> result;
+    result.reserve(m + spans.size());
+    for (std::size_t k = 0; k < m; ++k) {
+        result.push_back(chosen[k]);
+        if (!split[k]) continue;
+        const std::size_t to = k + 1 < m ? chosen[k + 1] : chosen[0] + point_count;
+        result.push_back((chosen[k] + to) / 2);
+    }
+    chosen = std::move(result);
+    return true;
+}
+
+}  // namespace lamina

@@ -1,0 +1,31 @@
+// The fits of all contours of a layer (ALGORITHM.md step 12), each knowing
+// what lies near it. A closed contour far from every other boundary is
+// fitted with spans following its curvature (contour_fit.hpp: a few hundred
+// points for a ring of a 40 mm sphere, and as few in the union, the toolpaths
+// and the G-code). Where a closed contour comes within 1.5τ of another
+// boundary — another contour of any body, an open contour, an outline of a
+// face in the plane, or a far stretch of itself — the union's answer can
+// hang on far less than τ (bodies overlapping by 1e-3 mm, touching bodies'
+// shared boundaries within τ/10⁴, a neck closing): it is fitted again with
+// short spans, whose curve and rings follow the exact points to a small
+// fraction of that. Open contours always get short spans (they are closed
+// along faces in the plane). The coarse rings, each within τ/4 of its curve
+// and the curve within a few hundredths of τ of its points, lie within
+// τ/2 + that of the exact section: two that end up more than 1.5τ apart
+// cannot meet or cross where their exact curves do not.
+// Pure computation; any thread.
+#pragma once
+
+#include <vector>
+
+#include "core/slice/contour_chains.hpp"
+#include "core/slice/contour_fit.hpp"
+#include "core/slice/layer.hpp"
+
+namespace lamina {
+
+// One fit per contour, in order. `fixed`: the outlines of faces in the plane.
+std::vector<FittedContour> fit_layer_contours(const std::vector<Contour>& contours,
+                                              const std::vector<const Ring*>& fixed, double tolerance);
+
+}  // namespace lamina
