@@ -20,16 +20,28 @@ constexpr double touch_sliver_width = 1e-3;
 // Nodes of a closed chain whose normals decide its orientation.
 constexpr std::size_t orientation_nodes = 64;
 
+// std::llround without the library call: the same value (halves away from
+// zero) for |v| < 2⁵², where v − trunc(v) is exact.
+long long round_to_integer(double v) {
+    auto r = static_cast<long long>(v);
+    const double fraction = v - static_cast<double>(r);
+    if (fraction >= 0.5) ++r;
+    else if (fraction <= -0.5) --r;
+    return r;
+}
+
 std::uint64_t bucket_key(long long bx, long long by) {
     std::uint64_t k = static_cast<std::uint64_t>(bx) * 0x9E3779B97F4A7C15ULL ^
                       static_cast<std::uint64_t>(by) * 0xC2B2AE3D27D4EB4FULL;
     return k ^ (k >> 29);
 }
 
+double length_of(Vec2 v) { return std::sqrt(dot(v, v)); }
+
 double perimeter(const std::vector<Vec2>& points, bool closed) {
     double length = 0;
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) length += distance(points[i], points[i + 1]);
-    if (closed && points.size() > 1) length += distance(points.back(), points.front());
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) length += length_of(points[i + 1] - points[i]);
+    if (closed && points.size() > 1) length += length_of(points.front() - points.back());
     return length;
 }
 
@@ -59,23 +71,26 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
     node_on_vertex_.clear();
     std::size_t capacity = 64;
     while (capacity < 2 * samples.crossings.size()) capacity *= 2;
-    table_keys_.assign(capacity, {0, 0});
-    table_nodes_.assign(capacity, -1);
+    if (table_.size() != capacity || ++stamp_ == 0) {
+        table_.assign(capacity, Slot{});
+        stamp_ = 1;
+    }
     for (std::size_t c = 0; c < samples.crossings.size(); ++c) {
         const Crossing& crossing = samples.crossings[c];
         if (crossing.body != body) continue;
-        std::pair<long long, long long> key{std::llround(crossing.position.x / merge_distance_mm),
-                                            std::llround(crossing.position.y / merge_distance_mm)};
-        std::size_t slot = static_cast<std::size_t>(bucket_key(key.first, key.second)) & (capacity - 1);
-        while (table_nodes_[slot] >= 0 && table_keys_[slot] != key) slot = (slot + 1) & (capacity - 1);
-        int found = table_nodes_[slot];
+        const long long kx = round_to_integer(crossing.position.x / merge_distance_mm);
+        const long long ky = round_to_integer(crossing.position.y / merge_distance_mm);
+        std::size_t slot = static_cast<std::size_t>(bucket_key(kx, ky)) & (capacity - 1);
+        while (table_[slot].stamp == stamp_ && (table_[slot].x != kx || table_[slot].y != ky))
+            slot = (slot + 1) & (capacity - 1);
+        Slot& entry = table_[slot];
+        int found = entry.stamp == stamp_ ? entry.node : -1;
         if (found < 0) {
             found = static_cast<int>(node_position_.size());
             node_position_.push_back(crossing.position);
             node_first_crossing_.push_back(static_cast<int>(c));
-            node_on_vertex_.push_back(crossing.on_vertex);
-            table_nodes_[slot] = found;
-            table_keys_[slot] = key;
+            node_on_vertex_.push_back(crossing.on_vertex ? 1 : 0);
+            entry = {kx, ky, found, stamp_};
         } else {
             auto f = static_cast<std::size_t>(found);
             next_crossing_[c] = node_first_crossing_[f];
@@ -105,7 +120,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         edge_ids_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(edges_[e].first)]++)] = static_cast<int>(e);
         edge_ids_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(edges_[e].second)]++)] = static_cast<int>(e);
     }
-    edge_used_.assign(edges_.size(), false);
+    edge_used_.assign(edges_.size(), 0);
     // A ridge lying in the plane (the surface below it on both sides: a mesh's
     // ring of edges at a torus's top) is traced from both sides: every piece
     // of it is an edge twice over between two grid points on the plane. That
@@ -123,7 +138,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         std::size_t end = k + 1;
         while (end < ridge_.size() && ridge_[end][0] == ridge_[k][0] && ridge_[end][1] == ridge_[k][1]) ++end;
         if (end - k == 2) {
-            for (std::size_t r = k; r < end; ++r) edge_used_[static_cast<std::size_t>(ridge_[r][2])] = true;
+            for (std::size_t r = k; r < end; ++r) edge_used_[static_cast<std::size_t>(ridge_[r][2])] = 1;
             if (degenerate_points)
                 for (int n : {ridge_[k][0], ridge_[k][1]})
                     degenerate_points->push_back(node_position_[static_cast<std::size_t>(n)]);
@@ -150,7 +165,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         for (;;) {
             int next_edge = unused_edge(static_cast<std::size_t>(current));
             if (next_edge < 0) break;
-            edge_used_[static_cast<std::size_t>(next_edge)] = true;
+            edge_used_[static_cast<std::size_t>(next_edge)] = 1;
             auto [a, b] = edges_[static_cast<std::size_t>(next_edge)];
             current = a == current ? b : a;
             if (current == start) {
@@ -207,7 +222,27 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         chains[bi].nodes = std::move(first);
         chains[bj].nodes.clear();
     }
-    // 5. Contours: drop degenerate ones, orient closed ones from the normals.
+    // How well the contour's direction agrees with material on its left: the
+    // tangents at up to orientation_nodes nodes spread along it against the
+    // sum of the horizontal outward normals of each node's crossings.
+    auto material_alignment = [&](const std::vector<int>& nodes, const Contour& contour) {
+        double alignment = 0;
+        const std::size_t n = nodes.size();
+        const std::size_t count = std::min(n, orientation_nodes);
+        for (std::size_t k = 0; k < count; ++k) {
+            const std::size_t i = k * n / count;
+            const std::size_t next = contour.closed ? (i + 1) % n : std::min(i + 1, n - 1);
+            const std::size_t previous = contour.closed ? (i + n - 1) % n : (i > 0 ? i - 1 : 0);
+            const Vec2 tangent = contour.points[next] - contour.points[previous];
+            Vec2 normal{0, 0};
+            for (int c = node_first_crossing_[static_cast<std::size_t>(nodes[i])]; c >= 0;
+                 c = next_crossing_[static_cast<std::size_t>(c)])
+                normal = normal + outward_horizontal(samples.crossings[static_cast<std::size_t>(c)], tolerance);
+            alignment += dot(tangent, Vec2{-normal.y, normal.x});
+        }
+        return alignment;
+    };
+    // 5. Contours: drop degenerate ones, orient the others from the normals.
     std::vector<Contour> contours;
     for (Chain& chain : chains) {
         if (chain.nodes.empty()) continue;
@@ -237,24 +272,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         }
         // Open ones too: one that ends on a face in the plane is closed along
         // the face's edge (planar_closure.hpp), and keeps this direction.
-        {
-            double alignment = 0;
-            std::size_t n = chain.nodes.size();
-            std::size_t count = std::min(n, orientation_nodes);
-            for (std::size_t k = 0; k < count; ++k) {
-                std::size_t i = k * n / count;
-                const std::size_t next = contour.closed ? (i + 1) % n : std::min(i + 1, n - 1);
-                const std::size_t previous = contour.closed ? (i + n - 1) % n : (i > 0 ? i - 1 : 0);
-                Vec2 tangent = contour.points[next] - contour.points[previous];
-                // The sum of the horizontal outward normals of the node's crossings.
-                Vec2 normal{0, 0};
-                for (int c = node_first_crossing_[static_cast<std::size_t>(chain.nodes[i])]; c >= 0;
-                     c = next_crossing_[static_cast<std::size_t>(c)])
-                    normal = normal + outward_horizontal(samples.crossings[static_cast<std::size_t>(c)], tolerance);
-                alignment += dot(tangent, Vec2{-normal.y, normal.x});
-            }
-            if (alignment < 0) std::reverse(contour.points.begin(), contour.points.end());
-        }
+        if (material_alignment(chain.nodes, contour) < 0) std::reverse(contour.points.begin(), contour.points.end());
         contours.push_back(std::move(contour));
     }
     return contours;

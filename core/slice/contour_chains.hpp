@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -41,15 +42,22 @@ private:
     std::vector<Vec2> node_position_;
     std::vector<int> node_first_crossing_;  // node → one of its crossings
     std::vector<int> next_crossing_;        // crossing → the next of the same node, −1
-    std::vector<bool> node_on_vertex_;
+    std::vector<std::uint8_t> node_on_vertex_;  // bytes, not bits: read for every edge
     std::vector<int> first_edge_;  // node → its first entry in edge_ids_ (node_count + 1)
     std::vector<int> edge_ids_;    // the edges of every node, node after node
     std::vector<int> fill_;        // scratch: next free entry per node
     std::vector<std::pair<int, int>> edges_;
-    std::vector<bool> edge_used_;
+    std::vector<std::uint8_t> edge_used_;
     std::vector<std::array<int, 3>> ridge_;  // scratch: (lower node, higher node, edge)
-    std::vector<std::pair<long long, long long>> table_keys_;
-    std::vector<int> table_nodes_;
+    // The merge table (open addressing): a slot is in use when its stamp is
+    // the current build's, so it is never cleared between builds.
+    struct Slot {
+        long long x = 0, y = 0;
+        int node = -1;
+        unsigned stamp = 0;
+    };
+    std::vector<Slot> table_;
+    unsigned stamp_ = 0;
 };
 
 // Signed area of a closed polygon (positive: counter-clockwise).

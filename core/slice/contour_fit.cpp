@@ -192,8 +192,8 @@ struct CurveCheck {
 // polyline, and every interior polyline vertex's distance to the input
 // polyline between the span's ends. Both nearest pieces are found by a
 // pointer that only moves forward along the span (points and curve run the
-// same way); where it stops short the distance comes out too large, never
-// too small.
+// same way), on to the next piece while the point lies beyond the current
+// one's end; the distance to the piece it stops at is never too small.
 CurveCheck check_curve(const ContourCurve& curve, const std::vector<Vec2>& points,
                        const std::vector<std::size_t>& chosen, bool closed, double limit) {
     CurveCheck check;
@@ -208,30 +208,36 @@ CurveCheck check_curve(const ContourCurve& curve, const std::vector<Vec2>& point
         fine[0] = at(from);
         fine[8] = at(to);
         for (int k = 1; k < 8; ++k) fine[k] = segment_point(curve, static_cast<int>(s), k / 8.0);
+        Vec2 along[8];
+        double inverse_length2[8];
+        for (int k = 0; k < 8; ++k) {
+            along[k] = fine[k + 1] - fine[k];
+            const double length2 = dot(along[k], along[k]);
+            inverse_length2[k] = length2 > 0 ? 1 / length2 : 0;
+        }
         double span_worst = 0;
         int f = 0;
         for (std::size_t k = from + 1; k < to; ++k) {
             const Vec2 p = at(k);
-            double d = point_segment_distance_squared(p, fine[f], fine[f + 1]);
-            while (f < 7) {
-                const double next = point_segment_distance_squared(p, fine[f + 1], fine[f + 2]);
-                if (next > d) break;
-                d = next;
+            // On to the next piece while p lies beyond this one's end.
+            double t = dot(p - fine[f], along[f]) * inverse_length2[f];
+            while (t > 1 && f < 7) {
                 ++f;
+                t = dot(p - fine[f], along[f]) * inverse_length2[f];
             }
-            span_worst = std::max(span_worst, d);
+            const Vec2 d = p - (fine[f] + along[f] * std::clamp(t, 0.0, 1.0));
+            span_worst = std::max(span_worst, dot(d, d));
         }
         double stray = 0;
         std::size_t g = from;
         for (int k = 1; k < 8; ++k) {
-            double d = point_segment_distance_squared(fine[k], at(g), at(g + 1));
+            const Vec2 q = fine[k];
             while (g + 1 < to) {
-                const double next = point_segment_distance_squared(fine[k], at(g + 1), at(g + 2));
-                if (next > d) break;
-                d = next;
+                const Vec2 edge = at(g + 1) - at(g);
+                if (dot(q - at(g), edge) <= dot(edge, edge)) break;
                 ++g;
             }
-            stray = std::max(stray, d);
+            stray = std::max(stray, point_segment_distance_squared(q, at(g), at(g + 1)));
         }
         check.worst_squared = std::max(check.worst_squared, span_worst);
         if (span_worst > limit2 || stray > limit2) check.failing.push_back(static_cast<int>(s));
