@@ -1,0 +1,81 @@
+// The fits of a layer's contours: rings far from every other boundary follow
+// their curvature (few points); rings near another contour, a face in the
+// plane or themselves get short spans (at most 2τ apart).
+#include "core/slice/layer_fits.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace lamina {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTau = 0.02;
+
+Contour circle(Vec2 centre, double r, int body) {
+    Contour contour;
+    contour.body = body;
+    const int n = static_cast<int>(2 * kPi * r / (kTau / 4));
+    for (int k = 0; k < n; ++k) {
+        const double a = 2 * kPi * k / n;
+        contour.points.push_back({centre.x + r * std::cos(a), centre.y + r * std::sin(a)});
+    }
+    return contour;
+}
+
+// Fewer vertices than one every 2τ along the circle: the spans follow the curvature.
+bool follows_curvature(const FittedContour& fit, double r) {
+    return static_cast<double>(fit.polyline.size()) < 2 * kPi * r / (2 * kTau);
+}
+
+TEST(LayerFits, ARingFarFromEverythingFollowsItsCurvature) {
+    const std::vector<FittedContour> fits =
+        fit_layer_contours({circle({0, 0}, 10, 0), circle({30, 0}, 10, 1)}, {}, kTau);
+    ASSERT_EQ(fits.size(), 2u);
+    EXPECT_TRUE(follows_curvature(fits[0], 10));
+    EXPECT_TRUE(follows_curvature(fits[1], 10));
+}
+
+TEST(LayerFits, BodiesOverlappingByAThousandthGetShortSpans) {
+    // Discs r = 10.0011 with centres ±10 (two spheres 1e-3 above their
+    // tangent plane): the overlap is 0.0022 wide, below a coarse ring's
+    // chord error.
+    const std::vector<FittedContour> fits =
+        fit_layer_contours({circle({-10, 0}, 10.0011, 0), circle({10, 0}, 10.0011, 1)}, {}, kTau);
+    ASSERT_EQ(fits.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+        const FittedContour& fit = fits[static_cast<std::size_t>(i)];
+        EXPECT_FALSE(follows_curvature(fit, 10.0011));
+        // The ring still reaches past x = 0 towards the other disc by most
+        // of the exact 0.0011.
+        const double towards = i == 0 ? 1 : -1;
+        double reach = -1;
+        for (const Vec2& p : fit.polyline) reach = std::max(reach, towards * p.x);
+        EXPECT_GT(reach, 0.001);
+        EXPECT_LT(reach, 0.0011 + 1e-6);
+    }
+}
+
+TEST(LayerFits, ARingBesideAFaceInThePlaneGetsShortSpans) {
+    const Ring face{{10.005, -5}, {20, -5}, {20, 5}, {10.005, 5}};
+    const std::vector<FittedContour> fits = fit_layer_contours({circle({0, 0}, 10, 0)}, {&face}, kTau);
+    ASSERT_EQ(fits.size(), 1u);
+    EXPECT_FALSE(follows_curvature(fits[0], 10));
+}
+
+TEST(LayerFits, AnOpenContourGetsShortSpans) {
+    Contour arc;
+    arc.closed = false;
+    for (int k = 0; k <= 2000; ++k) {
+        const double a = kPi * k / 2000;
+        arc.points.push_back({10 * std::cos(a), 10 * std::sin(a)});
+    }
+    const std::vector<FittedContour> fits = fit_layer_contours({arc}, {}, kTau);
+    ASSERT_EQ(fits.size(), 1u);
+    EXPECT_GE(static_cast<double>(fits[0].polyline.size()), kPi * 10 / (2 * kTau));
+}
+
+}  // namespace
+}  // namespace lamina
