@@ -273,7 +273,11 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
         }
         const double s = s_of(i);
         double* row = &h(i, 0);
-        for (int j = 0; j < nt; ++j) {
+        // Columns outside [first_col, last_col] are far: their side only.
+        const int near_first = std::min(grid_.first_col(), nt), near_last = grid_.last_col();
+        for (int j = 0; j < near_first; ++j) row[j] = grid_.z_at(i, j) - z_;
+        for (int j = std::max(near_last + 1, near_first); j < nt; ++j) row[j] = grid_.z_at(i, j) - z_;
+        for (int j = near_first; j <= near_last; ++j) {
             const double height = snap(grid_.z_at(i, j) - z_);
             row[j] = height;
             if (!grid_.needed_col(j) || std::abs(height) > tau_) continue;
@@ -297,22 +301,26 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
         const Vec3 p = patch_point(piece, st.x, st.y);
         if (kept(piece, st.x, st.y) && changes_cell(p, 0.0)) add_sample(piece, st.x, st.y, p, 0.0, false, out);
     }
-    // Crossings on grid edges: +1 side is height >= 0. Edges with a needed
-    // point at one end at least.
+    // Crossings on grid edges: +1 side is height >= 0. Neighbouring grid
+    // points lie less than 0.45 τ apart in space (grid_resolution's bound),
+    // so their heights differ by less than that: the two ends of an edge on
+    // both sides of the plane lie within τ of it, and the edge is found from
+    // its first end in near_ (increasing indices: the order of a scan row by
+    // row, so the crossings are numbered as by one).
     const int i0 = std::max(first_row - 1, 0), i1 = last_row;
     const int j0 = std::max(first_col - 1, 0), j1 = last_col;
     edge_s_.assign(static_cast<std::size_t>(ns * nt), -1);
     edge_t_.assign(static_cast<std::size_t>(ns * nt), -1);
     auto es = [&](int i, int j) -> int& { return edge_s_[static_cast<std::size_t>(i * nt + j)]; };
     auto et = [&](int i, int j) -> int& { return edge_t_[static_cast<std::size_t>(i * nt + j)]; };
-    for (int i = i0; i <= i1; ++i)
-        for (int j = j0; j <= j1; ++j) {
-            bool up = h(i, j) >= 0;
-            if (i + 1 < ns && (h(i + 1, j) >= 0) != up)
-                es(i, j) = add_crossing(piece, i, j, false, h(i, j), h(i + 1, j), out);
-            if (j + 1 < nt && (h(i, j + 1) >= 0) != up)
-                et(i, j) = add_crossing(piece, i, j, true, h(i, j), h(i, j + 1), out);
-        }
+    for (int k : near_) {
+        const int i = k / nt, j = k - i * nt;
+        const bool up = h(i, j) >= 0;
+        if (i + 1 < ns && (h(i + 1, j) >= 0) != up)
+            es(i, j) = add_crossing(piece, i, j, false, h(i, j), h(i + 1, j), out);
+        if (j + 1 < nt && (h(i, j + 1) >= 0) != up)
+            et(i, j) = add_crossing(piece, i, j, true, h(i, j), h(i, j + 1), out);
+    }
     auto link = [&](int a, int b) {
         if (a >= 0 && b >= 0) out.links.push_back(CrossingLink{a, b});
     };
