@@ -12,7 +12,7 @@ namespace {
 // The directions from a span's start whose rays pass within the chord
 // tolerance of every point seen so far, each on its near side (positive
 // projection): an angular interval, kept as its clockwise and
-// counter-clockwise bounding unit vectors.
+// counter-clockwise bounding vectors.
 class ChordCone {
 public:
     // Whether the ray in direction v (any length) lies within the cone.
@@ -21,14 +21,17 @@ public:
         return cross(clockwise_, v) >= 0 && cross(v, counter_clockwise_) >= 0;
     }
 
-    // Narrows the cone to the rays passing within `tolerance` of the point at
-    // offset v (length `length`) from the start. False when it became empty.
-    bool narrow(Vec2 v, double length, double tolerance) {
-        if (length <= tolerance) return true;  // within the tolerance of the start itself
-        const double s = tolerance / length, c = std::sqrt(1 - s * s);
-        const Vec2 u = v / length;
-        const Vec2 ccw{u.x * c - u.y * s, u.x * s + u.y * c};
-        const Vec2 cw{u.x * c + u.y * s, -u.x * s + u.y * c};
+    // Narrows the cone to the rays passing within the tolerance of the point
+    // at offset v (squared length `length2`) from the start. The rays
+    // tangent to the tolerance's circle round it run along v·w ± v⊥·τ with
+    // w = √(|v|² − τ²) (bounds need no normalising: only the signs of cross
+    // products are read). False when the cone became empty.
+    bool narrow(Vec2 v, double length2, double tolerance) {
+        const double tolerance2 = tolerance * tolerance;
+        if (length2 <= tolerance2) return true;  // within the tolerance of the start itself
+        const double w = std::sqrt(length2 - tolerance2);
+        const Vec2 ccw{v.x * w - v.y * tolerance, v.x * tolerance + v.y * w};
+        const Vec2 cw{v.x * w + v.y * tolerance, -v.x * tolerance + v.y * w};
         if (!bounded_) {
             clockwise_ = cw;
             counter_clockwise_ = ccw;
@@ -78,14 +81,14 @@ std::vector<std::size_t> chord_subset(const std::vector<Vec2>& points, bool clos
             const Vec2 v = at(next) - start;
             const double d2 = dot(v, v);
             farthest2 = d2;
-            bool open = cone.narrow(v, std::sqrt(d2), chord_tolerance);
+            bool open = cone.narrow(v, d2, chord_tolerance);
             for (std::size_t candidate = anchor + 2; open && candidate <= end; ++candidate) {
                 const Vec2 w = at(candidate) - start;
                 const double e2 = dot(w, w);
                 if (e2 > max_span2 || e2 < farthest2 || !cone.admits(w)) break;
                 next = candidate;
                 farthest2 = e2;
-                open = cone.narrow(w, std::sqrt(e2), chord_tolerance);
+                open = cone.narrow(w, e2, chord_tolerance);
             }
         }
         if (next < end || !closed) chosen.push_back(next);

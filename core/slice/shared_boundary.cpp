@@ -1,8 +1,9 @@
 // Shared boundary pieces between loops (see shared_boundary.hpp): edges are
-// hashed into a grid of min_length cells, pairs of edges from different rings
-// in a cell are tested, matching pairs (within the sliver width) are grouped
-// into runs (same two rings, neighbouring edges), and the pairs of every run
-// whose coinciding pairs are long enough become strips.
+// hashed into a grid of cells about an edge long (at least min_length),
+// pairs of edges from different rings in a cell are tested, matching pairs
+// (within the sliver width) are grouped into runs (same two rings,
+// neighbouring edges), and the pairs of every run whose coinciding pairs are
+// long enough become strips.
 #include "core/slice/shared_boundary.hpp"
 
 #include <algorithm>
@@ -148,7 +149,14 @@ std::vector<Ring> shared_boundary_strips(const std::vector<const Ring*>& rings,
                 edges.push_back({static_cast<int>(r), static_cast<int>(i), ring[i], ring[(i + 1) % n]});
     }
     const double width = std::max(rule.coincidence, rule.sliver_width);
-    const EdgeGrid grid(edges, rule.min_length, width);
+    // Any cell size finds every pair within `width` (each edge is entered in
+    // every cell its piece, widened by `width`, touches): at least
+    // min_length, and about an edge long, so that a ring of long edges (a
+    // contour following its curvature) is not cut into pieces 2τ long.
+    double total_length = 0;
+    for (const Edge& edge : edges) total_length += distance(edge.a, edge.b);
+    const double cell = std::max(rule.min_length, edges.empty() ? 0.0 : total_length / static_cast<double>(edges.size()));
+    const EdgeGrid grid(edges, cell, width);
     std::unordered_set<std::uint64_t> seen;
     std::vector<Match> matches;
     grid.for_each_pair([&](int i, int j) {
