@@ -18,7 +18,7 @@ namespace {
 // Sample spacing as a fraction of τ: below the τ/2 the spec asks for.
 constexpr double spacing_factor = 0.45;
 // A piece is sampled directly once its grid has at most this many points a side.
-constexpr int max_piece_grid = 14;
+constexpr int max_piece_grid = 26;
 constexpr int max_split_depth = 48;
 
 double snap(double height) { return std::abs(height) <= on_plane_epsilon_mm ? 0.0 : height; }
