@@ -90,7 +90,12 @@ ClipperLib::Paths planar_material(const std::vector<Ring>& planar_outlines,
         ClipperLib::Paths rings, filled;
         for (const Ring& ring : face)
             if (ring.size() >= 3) rings.push_back(to_path(ring, false));
-        ClipperLib::SimplifyPolygons(rings, filled, ClipperLib::pftNonZero);
+        // Filled under the non-zero rule (SimplifyPolygons without its
+        // strictly-simple pass, which compares every vertex of an output
+        // polygon with every other: a third of a cone's base layer).
+        ClipperLib::Clipper fill;
+        fill.AddPaths(rings, ClipperLib::ptSubject, true);
+        fill.Execute(ClipperLib::ctUnion, filled, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
         if (!filled.empty()) groups.push_back(std::move(filled));
     }
     ClipperLib::Paths united;
