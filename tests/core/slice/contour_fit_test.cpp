@@ -106,5 +106,57 @@ TEST(ContourFit, OpenCurvePassesThroughEveryPointOfASmallInput) {
         EXPECT_LT(distance(evaluate_curve(fit.curve, static_cast<double>(i)), points[i]), 1e-12) << i;
 }
 
+
+TEST(ContourFit, SpansFollowTheCurvatureOrStayShort) {
+    const double tau = 0.02, r = 15;
+    const std::vector<Vec2> points = circle(r, 9425);  // 0.01 apart
+    // By curvature: chords of about √(rτ) = 0.55 mm (skipped points within τ/8).
+    const FittedContour coarse = fit_contour(points, true, tau, SpanLength::by_curvature);
+    const double expected = 2 * kPi * r / std::sqrt(r * tau);
+    EXPECT_GT(static_cast<double>(coarse.polyline.size()), 0.8 * expected);
+    EXPECT_LT(static_cast<double>(coarse.polyline.size()), 1.5 * expected);
+    EXPECT_LE(coarse.max_deviation, tau / 2);
+    // Short spans: the interpolated points at most 2τ apart.
+    const FittedContour fine = fit_contour(points, true, tau, SpanLength::short_spans);
+    EXPECT_GE(static_cast<double>(curve_segments(fine.curve)), 2 * kPi * r / (2 * tau));
+    EXPECT_LE(fine.max_deviation, tau / 2);
+    for (const FittedContour* fit : {&coarse, &fine}) {
+        EXPECT_LT(max_radial_error(fit->polyline, r), tau / 4);
+        for (std::size_t i = 0; i < fit->polyline.size(); ++i) {
+            const Vec2 mid = (fit->polyline[i] + fit->polyline[(i + 1) % fit->polyline.size()]) / 2;
+            EXPECT_LT(r - norm(mid), tau / 4);
+        }
+    }
+    // The short-span curve follows the circle far more closely between its points.
+    double coarse_error = 0, fine_error = 0;
+    for (int k = 0; k < 20000; ++k) {
+        coarse_error = std::max(coarse_error, std::abs(norm(evaluate_curve(coarse.curve, curve_segments(coarse.curve) * k / 20000.0)) - r));
+        fine_error = std::max(fine_error, std::abs(norm(evaluate_curve(fine.curve, curve_segments(fine.curve) * k / 20000.0)) - r));
+    }
+    EXPECT_LT(coarse_error, tau / 2);
+    EXPECT_LT(fine_error, tau / 1000);
+}
+
+TEST(ContourFit, ALongStraightSideKeepsItsCornersAndFewPoints) {
+    // A 40 × 30 rectangle sampled every 0.02 at τ = 0.1: pieces doubling
+    // away from each corner, not one every 2τ; every ring vertex on or
+    // within τ/4 of the rectangle.
+    const double tau = 0.1;
+    std::vector<Vec2> points;
+    for (int i = 0; i < 2000; ++i) points.push_back({-20 + 0.02 * i, -15});
+    for (int i = 0; i < 1500; ++i) points.push_back({20, -15 + 0.02 * i});
+    for (int i = 0; i < 2000; ++i) points.push_back({20 - 0.02 * i, 15});
+    for (int i = 0; i < 1500; ++i) points.push_back({-20, 15 - 0.02 * i});
+    const FittedContour fit = fit_contour(points, true, tau);
+    EXPECT_LE(fit.max_deviation, tau / 2);
+    EXPECT_LT(fit.polyline.size(), 70u);  // spans of at most 2τ: 700
+    for (const Vec2& corner : std::vector<Vec2>{{-20, -15}, {20, -15}, {20, 15}, {-20, 15}}) {
+        double nearest = 1e300;
+        for (const Vec2& p : fit.polyline) nearest = std::min(nearest, distance(p, corner));
+        EXPECT_LT(nearest, 1e-12);
+    }
+    for (const Vec2& p : fit.polyline) EXPECT_LT(std::max(std::abs(p.x) - 20, std::abs(p.y) - 15), tau / 4);
+}
+
 }  // namespace
 }  // namespace lamina
