@@ -44,11 +44,21 @@ bool is_sliver(const Ring& hole, double min_width) {
     return p > 0 && 2 * std::abs(signed_area(hole)) / p < min_width;
 }
 
+// A region narrower on average than `min_width` and of less area than a
+// square of that side is a sliver too: a lobe where a fitted ring overshoots
+// its neighbour by 1e-4 mm (boxed_sphere at z = -3.5232, τ = 0.05, where its
+// box's flat side meets a blend: 6e-8 mm², 2.5e-6 mm wide). A real section
+// that thin and small is a strip under τ/50 wide (τ/10 the sliver width) or
+// a speck, whose touch stands in for it.
+bool is_sliver_region(const Ring& outer, double min_width) {
+    return is_sliver(outer, min_width) && std::abs(signed_area(outer)) < min_width * min_width;
+}
+
 void collect(const ClipperLib::PolyNode& node, double min_hole_width, std::vector<Region>& out) {
     for (const ClipperLib::PolyNode* outer : node.Childs) {
         Region region;
         region.outer = to_ring(outer->Contour);
-        if (std::abs(signed_area(region.outer)) >= min_area_mm2) {
+        if (std::abs(signed_area(region.outer)) >= min_area_mm2 && !is_sliver_region(region.outer, min_hole_width)) {
             for (const ClipperLib::PolyNode* hole : outer->Childs) {
                 Ring ring = to_ring(hole->Contour);
                 if (std::abs(signed_area(ring)) >= min_area_mm2 && !is_sliver(ring, min_hole_width))

@@ -44,5 +44,21 @@ TEST(RegionUnion, AFaceHoleCoveredByABodyOrAnotherFaceIsFilled) {
     EXPECT_TRUE(regions[0].holes.empty());
 }
 
+// boxed_sphere at z = -3.5232, τ = 0.05: where the box's flat side meets a
+// blend, its fitted ring overshot by 1e-4 mm and left a lobe of 6e-8 mm²
+// beside the box, a region of its own. The same lobe is no region; a strip
+// thinner than the sliver width but 3 mm long (a cylinder on its side 1e-7
+// mm below the plane) still is.
+TEST(RegionUnion, ALobeThinnerThanTheSliverWidthIsNoRegionButAThinStripIs) {
+    const double sliver = 0.005;  // τ/10 at τ = 0.05
+    const Ring box{{-5, -5}, {3.6, -5}, {3.6, 4.9}, {-5, 4.9}};  // beside the lobe, not under it
+    const Ring lobe{{3.698137803, 5.0}, {3.697057473, 5.0}, {3.674125557, 4.999886929}};
+    const std::vector<Region> regions = union_regions({box, lobe}, {}, sliver);
+    ASSERT_EQ(regions.size(), 1u);
+    EXPECT_NEAR(area(regions[0].outer), 8.6 * 9.9, 1e-9);
+    const Ring strip{{0, 0}, {3, 0}, {3, 0.0024}, {0, 0.0024}};
+    EXPECT_EQ(union_regions({strip}, {}, sliver).size(), 1u);
+}
+
 }  // namespace
 }  // namespace lamina
