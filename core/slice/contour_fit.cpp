@@ -268,28 +268,10 @@ std::vector<Vec2> chosen_points(const std::vector<Vec2>& points, const std::vect
     return q;
 }
 
-}  // namespace
-
-FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance, SpanLength spans_by) {
+// Short spans (at most 2τ, then τ apart); last every point.
+FittedContour fit_short_spans(const std::vector<Vec2>& points, bool closed, double tolerance) {
     const std::size_t n = points.size();
     const double limit = tolerance / 2;
-    // First (by curvature) a subset following the curvature, graded at
-    // corners, with the spans that stray split a few times over; then the
-    // short spans (at most 2τ, then τ); last every point.
-    if (spans_by == SpanLength::by_curvature) {
-        std::vector<std::size_t> chosen = chord_subset(points, closed, tolerance / 8, 0);
-        if (closed) balance_closing_span(points, tolerance / 8, chosen);
-        grade_subset(points, closed, 2 * tolerance, chosen);
-        keep_enough_points(n, closed, chosen);
-        for (int round = 0; round < 4; ++round) {
-            std::vector<Vec2> q = chosen_points(points, chosen);
-            ContourCurve curve = make_curve(q, closed);
-            const CurveCheck check = check_curve(curve, points, chosen, closed, limit);
-            if (check.failing.empty())
-                return discretise(std::move(curve), q, closed, std::sqrt(check.worst_squared), tolerance);
-            if (!split_spans(n, closed, check.failing, chosen)) break;
-        }
-    }
     const double chord_tolerances[] = {tolerance / 8, tolerance / 32};
     const double spans[] = {2 * tolerance, tolerance};
     for (int attempt = 0; attempt < 2; ++attempt) {
@@ -306,6 +288,33 @@ FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double t
     ContourCurve curve = make_curve(points, closed);
     const CurveCheck check = check_curve(curve, points, every, closed, limit);
     return discretise(std::move(curve), points, closed, std::sqrt(check.worst_squared), tolerance);
+}
+
+}  // namespace
+
+FittedContour fit_contour_from_subset(const std::vector<Vec2>& points, bool closed, double tolerance,
+                                      std::vector<std::size_t> chosen) {
+    const std::size_t n = points.size();
+    const double limit = tolerance / 2;
+    // The subset graded at corners, with the spans that stray split a few
+    // times over; if they still stray, short spans.
+    if (closed) balance_closing_span(points, tolerance / 8, chosen);
+    grade_subset(points, closed, 2 * tolerance, chosen);
+    keep_enough_points(n, closed, chosen);
+    for (int round = 0; round < 4; ++round) {
+        std::vector<Vec2> q = chosen_points(points, chosen);
+        ContourCurve curve = make_curve(q, closed);
+        const CurveCheck check = check_curve(curve, points, chosen, closed, limit);
+        if (check.failing.empty())
+            return discretise(std::move(curve), q, closed, std::sqrt(check.worst_squared), tolerance);
+        if (!split_spans(n, closed, check.failing, chosen)) break;
+    }
+    return fit_short_spans(points, closed, tolerance);
+}
+
+FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance, SpanLength spans_by) {
+    if (spans_by == SpanLength::short_spans) return fit_short_spans(points, closed, tolerance);
+    return fit_contour_from_subset(points, closed, tolerance, chord_subset(points, closed, tolerance / 8, 0));
 }
 
 }  // namespace lamina

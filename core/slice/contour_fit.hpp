@@ -9,6 +9,7 @@
 // the chosen points at the integer parameters 0, 1, …
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -36,6 +37,11 @@ enum class SpanLength { by_curvature, short_spans };
 // points: ordered, at least 2 (3 when closed). tolerance: τ.
 FittedContour fit_contour(const std::vector<Vec2>& points, bool closed, double tolerance,
                           SpanLength spans_by = SpanLength::by_curvature);
+
+// fit_contour by curvature, from chord_subset(points, closed, τ / 8, 0)
+// already at hand.
+FittedContour fit_contour_from_subset(const std::vector<Vec2>& points, bool closed, double tolerance,
+                                      std::vector<std::size_t> chord_subset_of_points);
 
 // The curve at parameter u in [0, segments] (segments = number of spans).
 Vec2 evaluate_curve(const ContourCurve& curve, double u);

@@ -2,17 +2,18 @@
 // what lies near it. A closed contour far from every other boundary is
 // fitted with spans following its curvature (contour_fit.hpp: a few hundred
 // points for a ring of a 40 mm sphere, and as few in the union, the toolpaths
-// and the G-code). Where a closed contour comes within 1.5τ of another
+// and the G-code). Where a closed contour comes within 2τ of another
 // boundary — another contour of any body, an open contour, an outline of a
 // face in the plane, or a far stretch of itself — the union's answer can
 // hang on far less than τ (bodies overlapping by 1e-3 mm, touching bodies'
-// shared boundaries within τ/10⁴, a neck closing): it is fitted again with
-// short spans, whose curve and rings follow the exact points to a small
+// shared boundaries within τ/10⁴, a neck closing): it is fitted with short
+// spans instead, whose curve and ring follow the exact points to a small
 // fraction of that. Open contours always get short spans (they are closed
-// along faces in the plane). The coarse rings, each within τ/4 of its curve
-// and the curve within a few hundredths of τ of its points, lie within
-// τ/2 + that of the exact section: two that end up more than 1.5τ apart
-// cannot meet or cross where their exact curves do not.
+// along faces in the plane). Nearness is judged on each contour's chord
+// subset (τ/8 of its points; the fit by curvature starts from it): a coarse
+// ring lies within τ/4 of its curve, which the fit's check holds within τ/2
+// of the points both ways, so two coarse rings can only meet where their
+// chord subsets come within 2 · (τ/8 + τ/2 + τ/4) = 1.75τ.
 // Pure computation; any thread.
 #pragma once
 
