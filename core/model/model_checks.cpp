@@ -1,5 +1,6 @@
 // Bounds and warnings of a model (see model_checks.hpp).
 #include "core/model/model_checks.hpp"
+#include "core/geometry/ring_area.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,13 +32,6 @@ bool net_is_degenerate(const NurbsSurface& s, double epsilon) {
         if (norm(cross(p.point - origin, direction)) > epsilon) return false;
     }
     return true;
-}
-
-double signed_area(const TrimLoop& loop) {
-    double twice = 0;
-    for (std::size_t k = 0; k < loop.size(); ++k)
-        twice += cross(loop[k], loop[(k + 1) % loop.size()]);
-    return twice / 2;
 }
 
 void check_trim(const Model& model, std::size_t b, std::size_t f, std::vector<ModelWarning>& out) {

@@ -47,18 +47,6 @@ double perimeter(const std::vector<Vec2>& points, bool closed) {
 
 }  // namespace
 
-double signed_area(const std::vector<Vec2>& ring) {
-    // About the first point: with coordinates ~100 mm from the origin the
-    // plain shoelace sum's products are ~1e4 mm² and its rounding ~1e-12 mm²,
-    // which gave a speck of a hole with no area an area of 2⁻⁴⁰ mm² and, by
-    // 2·area / perimeter, a width far above the sliver width (AS1 at τ 0.005).
-    if (ring.empty()) return 0;
-    const Vec2 origin = ring.front();
-    double area = 0;
-    for (std::size_t i = 1, n = ring.size(); i + 1 < n; ++i) area += cross(ring[i] - origin, ring[i + 1] - origin);
-    return area / 2;
-}
-
 std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body, double tolerance,
                                            std::vector<Vec2>* degenerate_points) {
     // 1. Merge coinciding crossings into nodes: exact match of the position

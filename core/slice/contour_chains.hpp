@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/geometry/ring_area.hpp"
 #include "core/geometry/vec.hpp"
 #include "core/slice/layer_samples.hpp"
 
@@ -59,8 +60,5 @@ private:
     std::vector<Slot> table_;
     unsigned stamp_ = 0;
 };
-
-// Signed area of a closed polygon (positive: counter-clockwise).
-double signed_area(const std::vector<Vec2>& ring);
 
 }  // namespace lamina

@@ -117,14 +117,6 @@ Regions subtract_regions(const Regions& a, const Regions& b) {
     return run_clipper(to_paths(a), &clip, ClipperLib::ctDifference);
 }
 
-double signed_area(const Ring& ring) {
-    double twice = 0;
-    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-        twice += cross(ring[i], ring[(i + 1) % n]);
-    }
-    return twice / 2;
-}
-
 double regions_area(const Regions& regions) {
     double area = 0;
     for (const Region& region : regions) {

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "core/geometry/ring_area.hpp"
 #include "core/slice/layer.hpp"
 
 namespace lamina::toolpath {
@@ -26,8 +27,5 @@ Regions subtract_regions(const Regions& a, const Regions& b);
 
 // Total area in mm² (holes subtracted).
 double regions_area(const Regions& regions);
-
-// Signed area of a ring: positive when counter-clockwise.
-double signed_area(const Ring& ring);
 
 }  // namespace lamina::toolpath

@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/geometry/ring_area.hpp"
 
 namespace lamina::cad {
 namespace {
@@ -140,12 +141,6 @@ std::vector<double> edge_parameters(const TopoDS_Edge& edge, double first, doubl
     const int steps = 16;  // degenerate edge (a pole): a straight run in (u, v)
     for (int i = 0; i <= steps; ++i) params.push_back(first + (last - first) * i / steps);
     return params;
-}
-
-double signed_area(const TrimLoop& loop) {
-    double a = 0;
-    for (std::size_t i = 0, n = loop.size(); i < n; ++i) a += cross(loop[i], loop[(i + 1) % n]);
-    return a / 2;
 }
 
 bool same_parametrisation(const Handle(Geom_Surface)& original,

@@ -68,8 +68,8 @@ TEST(ContourFromWalls, LiesHalfALineWidthOutsideTheWalls) {
     ASSERT_EQ(layer.regions[0].holes.size(), 1u);
     // Outer 10.4 × 10.4 (the seam gap of 0.1 is closed by the loop), hole
     // 3.6 × 3.6, centred on the origin after the shift.
-    EXPECT_NEAR(testing::ring_signed_area(layer.regions[0].outer), 10.4 * 10.4, 1e-3);
-    EXPECT_NEAR(testing::ring_signed_area(layer.regions[0].holes[0]), -3.6 * 3.6, 1e-2);
+    EXPECT_NEAR(signed_area(layer.regions[0].outer), 10.4 * 10.4, 1e-3);
+    EXPECT_NEAR(signed_area(layer.regions[0].holes[0]), -3.6 * 3.6, 1e-2);
     for (Vec2 p : layer.regions[0].outer) EXPECT_NEAR(std::max(std::abs(p.x), std::abs(p.y)), 5.2, 1e-6);
 }
 

@@ -44,7 +44,7 @@ TEST(TriangleSlicer, OuterRingIsCounterClockwiseAndSectionScalesWithHeight) {
     const TriangleSlicer slicer(octahedron(), 0.01);
     const Layer layer = slicer.slice(0.5);  // the square |x| + |y| = 0.5
     ASSERT_EQ(layer.regions.size(), 1u);
-    EXPECT_NEAR(testing::ring_signed_area(layer.regions[0].outer), 0.5, 1e-9);
+    EXPECT_NEAR(signed_area(layer.regions[0].outer), 0.5, 1e-9);
 }
 
 TEST(TriangleSlicer, PlaneThroughTheTopVertexOrBelowTheSolidGivesNothing) {
@@ -97,7 +97,7 @@ TEST(TriangleSlicer, HollowSphereEquatorHasOneClockwiseHole) {
     const Layer layer = slicer.slice(20);
     ASSERT_EQ(layer.regions.size(), 1u);
     ASSERT_EQ(layer.regions[0].holes.size(), 1u);
-    EXPECT_LT(testing::ring_signed_area(layer.regions[0].holes[0]), 0);
+    EXPECT_LT(signed_area(layer.regions[0].holes[0]), 0);
     EXPECT_NEAR(total_area(layer), std::numbers::pi * (400 - 225), 2 * std::numbers::pi * 35 * 0.05);
 }
 

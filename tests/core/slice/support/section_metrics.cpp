@@ -148,7 +148,7 @@ void check_rings(const Layer& layer, std::vector<std::string>& out) {
                     return;
                 }
             if (ring.front() == ring.back()) out.push_back(where + " " + what + " repeats its first point at the end");
-            const double a = ring_signed_area(ring);
+            const double a = signed_area(ring);
             if (outer && !(a > 0))
                 out.push_back(where + " outer ring is not counter-clockwise (signed area " + number_text(a) + ")");
             if (!outer && !(a < 0)) out.push_back(where + " " + what + " is not clockwise (signed area " + number_text(a) + ")");
@@ -302,15 +302,9 @@ void check_touches(const Layer& layer, const ExactSection& exact, double toleran
 
 }  // namespace
 
-double ring_signed_area(const Ring& ring) {
-    double sum = 0;
-    for (std::size_t k = 0; k < ring.size(); ++k) sum += cross(ring[k], ring[(k + 1) % ring.size()]);
-    return 0.5 * sum;
-}
-
 double region_area(const Region& region) {
-    double area = std::abs(ring_signed_area(region.outer));
-    for (const Ring& h : region.holes) area -= std::abs(ring_signed_area(h));
+    double area = std::abs(signed_area(region.outer));
+    for (const Ring& h : region.holes) area -= std::abs(signed_area(h));
     return area;
 }
 

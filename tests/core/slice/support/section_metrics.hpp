@@ -12,13 +12,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/geometry/ring_area.hpp"
 #include "core/slice/layer.hpp"
 #include "tests/core/slice/support/exact_sections.hpp"
 
 namespace lamina::testing {
 
-// Shoelace area of a closed ring: > 0 counter-clockwise.
-double ring_signed_area(const Ring& ring);
 // Material area of a region: |outer| − Σ|holes| (independent of orientation).
 double region_area(const Region& region);
 bool point_in_ring(Vec2 p, const Ring& ring);
