@@ -6,20 +6,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/segment_distance.hpp"
 #include "core/slice/contour_subset.hpp"
 
 namespace lamina {
 namespace {
 
 constexpr int min_closed_points = 12;
-
-double point_segment_distance_squared(Vec2 p, Vec2 a, Vec2 b) {
-    Vec2 ab = b - a;
-    double length2 = dot(ab, ab);
-    double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
-    Vec2 d = p - (a + ab * t);
-    return dot(d, d);
-}
 
 // Closed subsets keep at least this many points (a tiny loop stays a loop).
 void keep_enough_points(std::size_t n, bool closed, std::vector<std::size_t>& chosen) {
@@ -237,7 +230,7 @@ CurveCheck check_curve(const ContourCurve& curve, const std::vector<Vec2>& point
                 if (dot(q - at(g), edge) <= dot(edge, edge)) break;
                 ++g;
             }
-            stray = std::max(stray, point_segment_distance_squared(q, at(g), at(g + 1)));
+            stray = std::max(stray, segment_distance_squared(q, at(g), at(g + 1)));
         }
         check.worst_squared = std::max(check.worst_squared, span_worst);
         if (span_worst > limit2 || stray > limit2) check.failing.push_back(static_cast<int>(s));

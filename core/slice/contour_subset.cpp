@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/segment_distance.hpp"
+
 namespace lamina {
 namespace {
 
@@ -51,13 +53,6 @@ private:
 };
 
 double length_of(Vec2 v) { return std::sqrt(dot(v, v)); }
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-    const Vec2 ab = b - a;
-    const double length2 = dot(ab, ab);
-    const double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
-    return length_of(p - (a + ab * t));
-}
 
 }  // namespace
 
@@ -192,7 +187,7 @@ void balance_closing_span(const std::vector<Vec2>& points, double chord_toleranc
     auto within = [&](std::size_t from, std::size_t to) {  // to may be n: point 0
         const Vec2 p = points[from], q = points[to < n ? to : 0];
         for (std::size_t k = from + 1; k < to; ++k)
-            if (segment_distance(points[k], p, q) > chord_tolerance) return false;
+            if (segment_distance_squared(points[k], p, q) > chord_tolerance * chord_tolerance) return false;
         return true;
     };
     if (within(first, best) && within(best, n)) chosen[m - 1] = best;

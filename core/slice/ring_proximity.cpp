@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry/segment_distance.hpp"
+
 namespace lamina {
 namespace {
 
@@ -13,14 +15,6 @@ struct SweptEdge {
     double path_from, path_to;  // way along the ring from its first vertex to a and to b
     int ring;
 };
-
-double segment_distance_squared(Vec2 p, Vec2 a, Vec2 b) {
-    const Vec2 ab = b - a;
-    const double length2 = dot(ab, ab);
-    const double t = length2 > 0 ? std::clamp(dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
-    const Vec2 d = p - (a + ab * t);
-    return dot(d, d);
-}
 
 bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
     const double abc = cross(b - a, c - a), abd = cross(b - a, d - a);

@@ -5,19 +5,13 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/segment_distance.hpp"
+
 namespace lamina::compare {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kLeafSize = 8;
-
-double segment_distance2(Vec2 p, Vec2 a, Vec2 b) {
-    const Vec2 ab = b - a;
-    const double len2 = dot(ab, ab);
-    const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 d = p - (a + ab * t);
-    return dot(d, d);
-}
 
 // Squared distance from p to the box [lo, hi] (0 inside).
 double box_distance2(Vec2 p, Vec2 lo, Vec2 hi) {
@@ -110,7 +104,7 @@ double SegmentDistance::distance(Vec2 p) const {
         if (box_distance2(p, node.lo, node.hi) >= best) continue;
         if (node.count > 0) {
             for (std::size_t k = node.first; k < node.first + node.count; ++k)
-                best = std::min(best, segment_distance2(p, segments_[k].a, segments_[k].b));
+                best = std::min(best, segment_distance_squared(p, segments_[k].a, segments_[k].b));
             continue;
         }
         const Node& l = nodes_[node.left];
