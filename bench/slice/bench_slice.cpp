@@ -5,6 +5,9 @@
 //   Layers/<model>/tol_<τ>       one pass over all layers z = (i + ½)·0.2 with a
 //                                LayerSlicer, τ = 0.02 and 0.01 (counters: median,
 //                                90th percentile and max CPU time per layer in ms)
+//   MiddleLayer/<model>/tol_0.02 the layer nearest mid-height, sliced over and
+//                                over by one warm LayerSlicer: a steady ordinary
+//                                layer to profile (perf, callgrind) or compare
 //   PlanarLayer/<model>/tol_0.02 a layer exactly on a face lying in the plane,
 //                                against an ordinary layer of the same model
 // Every benchmark reports the process's peak resident memory (ru_maxrss) so far.
@@ -102,6 +105,23 @@ void all_layers(benchmark::State& state, const std::string& model_name, double t
     state.counters["peak_rss_MB"] = peak_rss_mb();
 }
 
+// The layer height nearest the middle of the model, again and again.
+void middle_layer(benchmark::State& state, const std::string& model_name) {
+    constexpr double kTolerance = 0.02;
+    const PatchIndex& index = cached_index(model_name, kTolerance);
+    const SliceSettings settings{kTolerance, kLayerHeight};
+    const std::vector<double> heights = layer_heights(index.bounds(), settings);
+    if (heights.empty()) {
+        state.SkipWithError("the model has no layers");
+        return;
+    }
+    const double z = heights[heights.size() / 2];
+    LayerSlicer slicer(index, settings);
+    for (auto _ : state) benchmark::DoNotOptimize(slicer.slice(z));
+    state.counters["z"] = z;
+    state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
 // A face in the plane (box top z = 20, stepped part's step z = 10, cone base
 // z = 0) against the ordinary layer 5 mm below or above it.
 void planar_layer(benchmark::State& state, const std::string& model_name, double planar_z, double ordinary_z) {
@@ -139,6 +159,10 @@ void register_all() {
                 ->Unit(benchmark::kMillisecond)
                 ->Iterations(1);
     }
+    for (const std::string& name : example_model_names())
+        benchmark::RegisterBenchmark(("MiddleLayer/" + name + "/tol_0.02").c_str(), middle_layer, name)
+            ->Unit(benchmark::kMillisecond)
+            ->MeasureProcessCPUTime();
     const std::vector<std::tuple<std::string, double, double>> planar{
         {"box", 20, 15.1}, {"stepped", 10, 5.1}, {"cone", 0, 5.1}};
     for (const auto& [name, planar_z, ordinary_z] : planar)

@@ -1,4 +1,5 @@
-// Gap filling over the sparse grid: each weak cell looks at its 8 neighbours.
+// Gap filling over the sparse grid: each WEAK_ABOVE cell looks at its 8
+// neighbours in the grid's neighbour table.
 #include "core/slice/gap_filling.hpp"
 
 #include <vector>
@@ -6,18 +7,20 @@
 namespace lamina {
 
 int fill_gaps(CellGrid& grid) {
+    CellNeighbours neighbours;
+    neighbours.build(grid);
+    return fill_gaps(grid, neighbours);
+}
+
+int fill_gaps(CellGrid& grid, const CellNeighbours& neighbours) {
     std::vector<int> promote;
     auto& cells = grid.cells();
     for (std::size_t i = 0; i < cells.size(); ++i) {
         if (cells[i].state != CellState::weak_above) continue;
-        for (int dx = -1; dx <= 1; ++dx)
-            for (int dy = -1; dy <= 1; ++dy) {
-                if (dx == 0 && dy == 0) continue;
-                int j = grid.index_of(cells[i].ix + dx, cells[i].iy + dy);
-                if (j >= 0 && cells[static_cast<std::size_t>(j)].state == CellState::weak_below) {
-                    promote.push_back(static_cast<int>(i));
-                    promote.push_back(j);
-                }
+        for (int j : neighbours.of(static_cast<int>(i)))
+            if (j >= 0 && cells[static_cast<std::size_t>(j)].state == CellState::weak_below) {
+                promote.push_back(static_cast<int>(i));
+                promote.push_back(j);
             }
     }
     int count = 0;

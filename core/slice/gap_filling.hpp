@@ -5,10 +5,14 @@
 #pragma once
 
 #include "core/slice/cell_grid.hpp"
+#include "core/slice/cell_neighbours.hpp"
 
 namespace lamina {
 
-// Returns the number of cells that became STRONG.
+// Returns the number of cells that became STRONG. `neighbours`: built from
+// the grid as it is now (the other form builds it); gap filling changes
+// states only, so the table still serves separation afterwards.
+int fill_gaps(CellGrid& grid, const CellNeighbours& neighbours);
 int fill_gaps(CellGrid& grid);
 
 }  // namespace lamina

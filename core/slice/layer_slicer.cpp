@@ -32,6 +32,7 @@ struct LayerSlicer::Engine {
     PatchSampler sampler;
     LayerSamples samples;
     CellGrid grid;
+    CellNeighbours neighbours;
     ContourChainer chainer;
 
     Engine(const PatchIndex& i, const SliceSettings& s) : index(&i), settings(s), sweep(i) {}
@@ -141,8 +142,9 @@ void LayerSlicer::Engine::slice_body(int body, std::vector<Contour>& layer_conto
         mark_crossing_cells(grid, contour, tau);
     }
     grid.classify_voxels();
-    fill_gaps(grid);
-    std::vector<CellComponent> components = separate_components(grid);
+    neighbours.build(grid);
+    fill_gaps(grid, neighbours);
+    std::vector<CellComponent> components = separate_components(grid, neighbours);
     for (std::size_t id = 0; id < components.size(); ++id) {
         const CellComponent& component = components[id];
         if (component.has_crossing) {

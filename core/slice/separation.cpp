@@ -1,9 +1,16 @@
-// Connected components of STRONG cells with a stack-based fill.
+// Connected components of STRONG cells with a stack-based fill over the
+// grid's neighbour table.
 #include "core/slice/separation.hpp"
 
 namespace lamina {
 
 std::vector<CellComponent> separate_components(CellGrid& grid) {
+    CellNeighbours neighbours;
+    neighbours.build(grid);
+    return separate_components(grid, neighbours);
+}
+
+std::vector<CellComponent> separate_components(CellGrid& grid, const CellNeighbours& neighbours) {
     std::vector<CellComponent> components;
     auto& cells = grid.cells();
     for (Cell& cell : cells) cell.component = -1;
@@ -24,24 +31,20 @@ std::vector<CellComponent> separate_components(CellGrid& grid) {
             component.in_plane |= cell.in_plane;
             component.off_above |= cell.off_above;
             component.off_below |= cell.off_below;
-            int ix = cell.ix, iy = cell.iy;
-            for (int dx = -1; dx <= 1; ++dx)
-                for (int dy = -1; dy <= 1; ++dy) {
-                    if (dx == 0 && dy == 0) continue;
-                    int j = grid.index_of(ix + dx, iy + dy);
-                    if (j < 0) continue;
-                    Cell& next = cells[static_cast<std::size_t>(j)];
-                    if (next.state == CellState::strong) {
-                        if (next.component < 0) {
-                            next.component = id;
-                            stack.push_back(j);
-                        }
-                    } else if (next.state == CellState::weak_above) {
-                        component.weak_above_nearby = true;
-                    } else if (next.state == CellState::weak_below) {
-                        component.weak_below_nearby = true;
+            for (int j : neighbours.of(index)) {
+                if (j < 0) continue;
+                Cell& next = cells[static_cast<std::size_t>(j)];
+                if (next.state == CellState::strong) {
+                    if (next.component < 0) {
+                        next.component = id;
+                        stack.push_back(j);
                     }
+                } else if (next.state == CellState::weak_above) {
+                    component.weak_above_nearby = true;
+                } else if (next.state == CellState::weak_below) {
+                    component.weak_below_nearby = true;
                 }
+            }
         }
         component.kind = classify_contact(component.weak_above_nearby, component.weak_below_nearby);
         // Strong everywhere with no weak cell around, yet nothing strictly on

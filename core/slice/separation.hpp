@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/slice/cell_grid.hpp"
+#include "core/slice/cell_neighbours.hpp"
 #include "core/slice/touch_classification.hpp"
 
 namespace lamina {
@@ -23,6 +24,8 @@ struct CellComponent {
 };
 
 // Labels cell.component and returns the components in order of discovery.
+// `neighbours`: built from the grid as it is now (the other form builds it).
+std::vector<CellComponent> separate_components(CellGrid& grid, const CellNeighbours& neighbours);
 std::vector<CellComponent> separate_components(CellGrid& grid);
 
 }  // namespace lamina
