@@ -1,6 +1,7 @@
 // Clipper union and PolyTree → Region conversion.
 #include "core/slice/region_union.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <polyclipping/clipper.hpp>
 
@@ -183,10 +184,16 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
         for (Region& region : regions) {
             for (const auto& path : planar_union) {
                 if (!ClipperLib::Orientation(path) || path.empty()) continue;
-                // A vertex of the planar union lies on or inside exactly one region.
-                ClipperLib::IntPoint ip(path.front().X, path.front().Y);
-                int inside = ClipperLib::PointInPolygon(ip, to_path(region.outer, false));
-                if (inside != 0) {
+                // A vertex of the planar union lies on or inside exactly one
+                // region. On its boundary, rounding may put it a unit outside
+                // (a contour through the same edge's exact points, between
+                // them): a few vertices spread along the path are asked.
+                const ClipperLib::Path outer = to_path(region.outer, false);
+                const std::size_t probes = std::min<std::size_t>(path.size(), 16);
+                bool inside = false;
+                for (std::size_t k = 0; k < probes && !inside; ++k)
+                    inside = ClipperLib::PointInPolygon(path[k * path.size() / probes], outer) != 0;
+                if (inside) {
                     region.planar = true;
                     break;
                 }
