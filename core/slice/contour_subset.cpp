@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/geometry/segment_distance.hpp"
 
@@ -56,16 +57,17 @@ double length_of(Vec2 v) { return std::sqrt(dot(v, v)); }
 
 }  // namespace
 
-std::vector<std::size_t> chord_subset(const std::vector<Vec2>& points, bool closed,
-                                      double chord_tolerance, double max_span) {
+namespace {
+
+// The greedy pass from index `first` to `last` (last may be ≥ n: wrapped),
+// `last` itself not pushed; every chosen index below n + first.
+void chord_pass(const std::vector<Vec2>& points, std::size_t first, std::size_t last, double chord_tolerance,
+                double max_span, std::vector<std::size_t>& chosen) {
     const std::size_t n = points.size();
-    std::vector<std::size_t> chosen{0};
-    if (n < 2) return chosen;
-    const std::size_t end = closed ? n : n - 1;  // closed: index n is point 0 again
     auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
     const double max_span2 = max_span > 0 ? max_span * max_span : std::numeric_limits<double>::infinity();
-    std::size_t anchor = 0;
-    while (anchor < end) {
+    std::size_t anchor = first;
+    while (anchor < last) {
         const Vec2 start = at(anchor);
         ChordCone cone;
         // The candidate end must lie at least as far from the start as every
@@ -77,7 +79,7 @@ std::vector<std::size_t> chord_subset(const std::vector<Vec2>& points, bool clos
             const double d2 = dot(v, v);
             farthest2 = d2;
             bool open = cone.narrow(v, d2, chord_tolerance);
-            for (std::size_t candidate = anchor + 2; open && candidate <= end; ++candidate) {
+            for (std::size_t candidate = anchor + 2; open && candidate <= last; ++candidate) {
                 const Vec2 w = at(candidate) - start;
                 const double e2 = dot(w, w);
                 if (e2 > max_span2 || e2 < farthest2 || !cone.admits(w)) break;
@@ -86,13 +88,44 @@ std::vector<std::size_t> chord_subset(const std::vector<Vec2>& points, bool clos
                 open = cone.narrow(w, e2, chord_tolerance);
             }
         }
-        if (next < end || !closed) chosen.push_back(next);
+        if (next < last) chosen.push_back(next);
         anchor = next;
     }
+}
+
+}  // namespace
+
+std::vector<std::size_t> chord_subset(const std::vector<Vec2>& points, bool closed,
+                                      double chord_tolerance, double max_span) {
+    const std::size_t n = points.size();
+    std::vector<std::size_t> chosen{0};
+    if (n < 2) return chosen;
+    const std::size_t end = closed ? n : n - 1;  // closed: index n is point 0 again
+    chord_pass(points, 0, end, chord_tolerance, max_span, chosen);
+    if (!closed) chosen.push_back(end);
     return chosen;
 }
 
+void append_chord_subset(const std::vector<Vec2>& points, std::size_t from, std::size_t to,
+                         double chord_tolerance, double max_span, std::vector<std::size_t>& chosen) {
+    const std::size_t n = points.size();
+    chosen.push_back(from < n ? from : from - n);
+    const std::size_t before = chosen.size();
+    chord_pass(points, from, to, chord_tolerance, max_span, chosen);
+    for (std::size_t k = before; k < chosen.size(); ++k)
+        if (chosen[k] >= n) chosen[k] -= n;
+}
+
 namespace {
+
+// A closed subset whose last span was cut beyond point n − 1 (it starts
+// past 0): those indices taken mod n and moved to the front.
+void wrap_increasing(std::size_t n, std::vector<std::size_t>& chosen) {
+    const auto wrapped = std::find_if(chosen.begin(), chosen.end(), [n](std::size_t i) { return i >= n; });
+    if (wrapped == chosen.end()) return;
+    for (auto it = wrapped; it != chosen.end(); ++it) *it -= n;
+    std::rotate(chosen.begin(), wrapped, chosen.end());
+}
 
 // Distances from a span's start (length `length`) at which to cut it so that
 // its pieces grow from at most `start_piece` at the start and `end_piece` at
@@ -125,7 +158,7 @@ std::vector<double> graded_cuts(double length, double start_piece, double end_pi
 }  // namespace
 
 void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_span,
-                  std::vector<std::size_t>& chosen) {
+                  std::vector<std::size_t>& chosen, const std::vector<std::size_t>& corners) {
     const std::size_t n = points.size(), m = chosen.size();
     const std::size_t spans = closed ? m : m - 1;
     if (m < 2 || spans < 2) return;
@@ -135,10 +168,11 @@ void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_sp
     for (std::size_t k = 0; k < spans; ++k) length[k] = length_of(at(end_of(k)) - at(chosen[k]));
     // The longest piece allowed at each vertex: corner_span / θ at a turn of
     // θ (at least corner_span), and twice the shorter span meeting there
-    // (counted as at least corner_span / 2). Open ends: no limit.
+    // (counted as at least corner_span / 2). Open ends and corners: no limit.
     const double floor = corner_span / 2;
     std::vector<double> at_vertex(m, std::numeric_limits<double>::infinity());
     for (std::size_t v = closed ? 0 : 1; v < (closed ? m : m - 1); ++v) {
+        if (std::binary_search(corners.begin(), corners.end(), chosen[v])) continue;
         const std::size_t in = v > 0 ? v - 1 : spans - 1, out = v;
         const Vec2 a = at(end_of(in)) - at(chosen[in]), b = at(end_of(out)) - at(chosen[out]);
         const double turn = std::atan2(std::abs(cross(a, b)), dot(a, b));
@@ -163,6 +197,7 @@ void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_sp
     }
     if (!closed) graded.push_back(chosen.back());
     chosen = std::move(graded);
+    wrap_increasing(n, chosen);
 }
 
 void balance_closing_span(const std::vector<Vec2>& points, double chord_tolerance,
@@ -193,6 +228,79 @@ void balance_closing_span(const std::vector<Vec2>& points, double chord_toleranc
     if (within(first, best) && within(best, n)) chosen[m - 1] = best;
 }
 
+void balance_corner_spans(const std::vector<Vec2>& points, bool closed, const std::vector<std::size_t>& corners,
+                          double cluster_radius, double chord_tolerance, std::vector<std::size_t>& chosen) {
+    const std::size_t n = points.size(), m = chosen.size();
+    if (m < 3 || corners.empty()) return;
+    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
+    std::vector<bool> alive(m, true), corner(m, false);
+    for (std::size_t k = 0; k < m; ++k) corner[k] = std::binary_search(corners.begin(), corners.end(), chosen[k]);
+    // The next live position from p in direction step (±1), if any.
+    auto next_alive = [&](std::size_t p, int step) -> std::optional<std::size_t> {
+        std::size_t q = p;
+        for (std::size_t steps = 1; steps < m; ++steps) {
+            if (step > 0) {
+                if (q + 1 == m && !closed) return std::nullopt;
+                q = q + 1 == m ? 0 : q + 1;
+            } else {
+                if (q == 0 && !closed) return std::nullopt;
+                q = q == 0 ? m - 1 : q - 1;
+            }
+            if (alive[q]) return q;
+        }
+        return std::nullopt;
+    };
+    // Every point strictly between from and to (to > from, maybe ≥ n) within the tolerance of their chord.
+    auto within = [&](std::size_t from, std::size_t to) {
+        const Vec2 p = at(from), q = at(to);
+        for (std::size_t k = from + 1; k < to; ++k)
+            if (segment_distance_squared(at(k), p, q) > chord_tolerance * chord_tolerance) return false;
+        return true;
+    };
+    for (std::size_t p = 0; p < m; ++p) {
+        if (!corner[p]) continue;
+        for (int step : {+1, -1}) {
+            // The corner's cluster.
+            for (auto near = next_alive(p, step); near && !corner[*near];) {
+                const Vec2 d = points[chosen[*near]] - points[chosen[p]];
+                if (dot(d, d) > cluster_radius * cluster_radius) break;
+                alive[*near] = false;
+                near = next_alive(*near, step);
+            }
+            const auto near = next_alive(p, step);
+            if (!near || corner[*near]) continue;
+            const auto far = next_alive(*near, step);
+            if (!far || *far == p) continue;
+            const Vec2 c = points[chosen[p]], a = points[chosen[*near]], b = points[chosen[*far]];
+            if (2 * length_of(a - c) >= length_of(b - a)) continue;
+            // The stretch from the corner to the far point, in the contour's direction.
+            const std::size_t lo = step > 0 ? chosen[p] : chosen[*far];
+            std::size_t hi = step > 0 ? chosen[*far] : chosen[p];
+            if (hi <= lo) hi += n;
+            if (within(lo, hi)) {
+                alive[*near] = false;
+                continue;
+            }
+            std::size_t best = 0;
+            double best_gap = std::numeric_limits<double>::infinity();
+            for (std::size_t i = lo + 1; i < hi; ++i) {
+                const double gap = std::abs(length_of(at(i) - at(lo)) - length_of(at(hi) - at(i)));
+                if (gap < best_gap) {
+                    best_gap = gap;
+                    best = i;
+                }
+            }
+            if (best != 0 && within(lo, best) && within(best, hi)) chosen[*near] = best < n ? best : best - n;
+        }
+    }
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m; ++k)
+        if (alive[k]) chosen[kept++] = chosen[k];
+    chosen.resize(kept);
+    // A point moved past n − 1 (taken mod n) is the smallest: increasing again.
+    std::rotate(chosen.begin(), std::min_element(chosen.begin(), chosen.end()), chosen.end());
+}
+
 bool split_spans(std::size_t point_count, bool closed, const std::vector<int>& spans,
                  std::vector<std::size_t>& chosen) {
     const std::size_t m = chosen.size();
@@ -216,6 +324,7 @@ bool split_spans(std::size_t point_count, bool closed, const std::vector<int>& s
         result.push_back((chosen[k] + to) / 2);
     }
     chosen = std::move(result);
+    wrap_increasing(point_count, chosen);
     return true;
 }
 

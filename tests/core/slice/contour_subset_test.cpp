@@ -116,5 +116,45 @@ TEST(ContourSubset, SplittingSpansPutsAPointHalfwayByIndex) {
     EXPECT_FALSE(split_spans(2, false, {0}, adjacent));
 }
 
+TEST(ContourSubset, APieceRoundPointZeroIsAnOpenSubsetOfItsOwn) {
+    // The rectangle from its third corner round past point 0 to its second:
+    // only those corners in between, below n, and not the piece's far end.
+    const std::vector<Vec2> points = rectangle(-20, -15, 20, 15, 0.01);
+    const std::size_t n = points.size(), second = 4000, third = 7000;  // (20, −15), (20, 15)
+    ASSERT_LT(distance(points[second], {20, -15}), 1e-12);
+    ASSERT_LT(distance(points[third], {20, 15}), 1e-12);
+    std::vector<std::size_t> chosen{123};
+    append_chord_subset(points, third, second + n, 0.0025, 0, chosen);
+    EXPECT_EQ(chosen, (std::vector<std::size_t>{123, third, 11000, 0}));  // (−20, 15), (−20, −15)
+}
+
+TEST(ContourSubset, GradingLeavesSpansAtCornersLong) {
+    const std::vector<Vec2> points = rectangle(-20, -15, 20, 15, 0.01);
+    std::vector<std::size_t> chosen = chord_subset(points, true, 0.0025, 0);
+    const std::vector<std::size_t> corners = chosen;
+    grade_subset(points, true, 0.04, chosen, corners);
+    EXPECT_EQ(chosen, corners);
+}
+
+TEST(ContourSubset, NextToACornerItsClusterAndATooShortSpanGo) {
+    // Along y = 0 to the corner (1, 0), then up x = 1: a point 0.003 before
+    // the corner (within the cluster radius 0.005), one 0.009 after it, then
+    // every 0.04.
+    std::vector<Vec2> points;
+    for (double x = 0; x < 0.99; x += 0.04) points.push_back({x, 0});
+    points.push_back({0.997, 0});
+    const std::size_t corner = points.size();
+    points.push_back({1, 0});
+    points.push_back({1, 0.009});
+    for (double y = 0.049; y < 1; y += 0.04) points.push_back({1, y});
+    std::vector<std::size_t> every(points.size());
+    for (std::size_t i = 0; i < every.size(); ++i) every[i] = i;
+    balance_corner_spans(points, false, {corner}, 0.005, 1e-9, every);
+    std::vector<std::size_t> expected;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (i != corner - 1 && i != corner + 1) expected.push_back(i);
+    EXPECT_EQ(every, expected);
+}
+
 }  // namespace
 }  // namespace lamina
