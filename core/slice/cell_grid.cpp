@@ -20,6 +20,7 @@ int log2_of(std::size_t power_of_two) {
 
 void CellGrid::reset(double cell_size, Vec2 origin) {
     cell_size_ = cell_size;
+    inverse_cell_size_ = 1.0 / cell_size;
     origin_ = origin;
     cells_.clear();
     last_cell_ = -1;
@@ -29,12 +30,6 @@ void CellGrid::reset(double cell_size, Vec2 origin) {
     shift_ = 64 - log2_of(slots_.size());
 }
 
-int CellGrid::ix_of(double x) const {
-    return floor_index((x - origin_.x) / cell_size_);
-}
-int CellGrid::iy_of(double y) const {
-    return floor_index((y - origin_.y) / cell_size_);
-}
 Vec2 CellGrid::centre(const Cell& cell) const {
     return {origin_.x + (cell.ix + 0.5) * cell_size_, origin_.y + (cell.iy + 0.5) * cell_size_};
 }

@@ -24,6 +24,15 @@ inline int floor_index(double q) {
     return q < truncated ? truncated - 1 : truncated;
 }
 
+// The index of the cell holding `offset` (a coordinate less the grid's
+// origin) when cells are 1 / inverse_cell_size wide: what CellGrid::ix_of
+// and iy_of give, for code that names a cell before the grid holds it (the
+// sampler's cache). A multiplication, not a division: a division's latency
+// stalled the sampler's inner loop.
+inline int cell_index(double offset, double inverse_cell_size) {
+    return floor_index(offset * inverse_cell_size);
+}
+
 struct Cell {
     int ix = 0, iy = 0;
     bool below = false;      // lower voxel holds a sample
@@ -45,8 +54,8 @@ public:
     double cell_size() const { return cell_size_; }
     Vec2 origin() const { return origin_; }
 
-    int ix_of(double x) const;
-    int iy_of(double y) const;
+    int ix_of(double x) const { return cell_index(x - origin_.x, inverse_cell_size_); }
+    int iy_of(double y) const { return cell_index(y - origin_.y, inverse_cell_size_); }
     Vec2 centre(const Cell& cell) const;
 
     // The cell at (ix, iy), created EMPTY if absent.
@@ -78,6 +87,7 @@ private:
     }
 
     double cell_size_ = 1;
+    double inverse_cell_size_ = 1;
     Vec2 origin_;
     std::vector<Cell> cells_;
     // The table: a slot holds a key and its index into cells_ (−1: empty)

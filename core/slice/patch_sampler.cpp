@@ -172,6 +172,7 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
     tiny_ = &tiny;
     z_ = z_plane;
     tau_ = tolerance;
+    inverse_tau_ = 1.0 / tolerance;
     // A stack of pieces in reused patches (pool_[0 … top) are pending): halving
     // writes into kept buffers, so the subdivision allocates nothing.
     std::size_t top = 0;
@@ -254,8 +255,8 @@ inline bool PatchSampler::changes_cell(Vec3 p, double height) {
     // cell by the signs of its samples' heights and keeps the first sample
     // nearest the plane: a later sample of the same cell with a sign already
     // seen there and no nearer the plane changes nothing, and is not stored.
-    const int ix = floor_index(p.x / tau_);
-    const int iy = floor_index(p.y / tau_);
+    const int ix = cell_index(p.x, inverse_tau_);
+    const int iy = cell_index(p.y, inverse_tau_);
     const unsigned sign = height < 0 ? 1u : height > 0 ? 4u : 2u;
     const double nearness = std::abs(height);
     const auto slot = static_cast<std::size_t>(

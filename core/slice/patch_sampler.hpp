@@ -99,6 +99,7 @@ private:
     const TinyPatch* tiny_ = nullptr;
     double z_ = 0;
     double tau_ = 0;
+    double inverse_tau_ = 0;  // 1 / τ: the cell grid's cells (cell_index)
     PatchGrid grid_;
     std::vector<double> tiny_s_, tiny_t_;  // the grid lines' parameters on the tiny patch
     std::vector<int> near_;           // grid points within τ of the plane
