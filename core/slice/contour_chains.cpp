@@ -49,8 +49,9 @@ double perimeter(const std::vector<Vec2>& points, bool closed) {
 
 std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body, double tolerance,
                                            std::vector<Vec2>* degenerate_points) {
-    // 1. Merge coinciding crossings into nodes: exact match of the position
-    // rounded to 1e-7 mm (open addressing, reused). Two copies of one point
+    // 1. Merge coinciding crossings into nodes (only shareable ones can
+    // coincide): exact match of the position rounded to 1e-7 mm (open
+    // addressing, reused). Two copies of one point
     // that round differently are joined by the gap bridging below.
     node_of_.assign(samples.crossings.size(), -1);
     next_crossing_.assign(samples.crossings.size(), -1);
@@ -66,6 +67,13 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
     for (std::size_t c = 0; c < samples.crossings.size(); ++c) {
         const Crossing& crossing = samples.crossings[c];
         if (crossing.body != body) continue;
+        if (!crossing.shareable) {  // no other crossing lies here: a node of its own
+            node_of_[c] = static_cast<int>(node_position_.size());
+            node_position_.push_back(crossing.position);
+            node_first_crossing_.push_back(static_cast<int>(c));
+            node_on_vertex_.push_back(0);
+            continue;
+        }
         const long long kx = round_to_integer(crossing.position.x / merge_distance_mm);
         const long long ky = round_to_integer(crossing.position.y / merge_distance_mm);
         std::size_t slot = static_cast<std::size_t>(bucket_key(kx, ky)) & (capacity - 1);

@@ -40,6 +40,11 @@ struct Crossing {
     int face = 0;
     bool reversed = false;   // the face's outward normal is −(Ss × St)
     bool on_vertex = false;  // lies on a grid point exactly on the plane
+    // Whether another crossing may lie at the same point: one on the border
+    // of the sampled piece (the neighbouring piece or patch finds it too), on
+    // a grid point on the plane (shared by that point's edges) or where a
+    // contour leaves the trim. Only these are merged by position when chained.
+    bool shareable = true;
 };
 
 // Two crossings joined by the surface between them (one cell of a patch grid).

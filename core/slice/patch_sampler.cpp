@@ -289,8 +289,11 @@ int PatchSampler::add_crossing(const BezierPatch& piece, int i, int j, bool alon
     if (!kept(piece, s, t)) return -2;
     double ts = 0, tt = 0;
     to_tiny(piece, s, t, ts, tt);
+    const bool on_vertex = h0 == 0 || h1 == 0;
+    // The edge lies on the piece's border when it runs along a border line.
+    const bool on_border = along_t ? (i == 0 || i == grid_.ns() - 1) : (j == 0 || j == grid_.nt() - 1);
     out.crossings.push_back(Crossing{point.xy(), tiny_, ts, tt, tiny_->body, tiny_->face,
-                                     face_->reversed, h0 == 0 || h1 == 0});
+                                     face_->reversed, on_vertex, on_vertex || on_border});
     return static_cast<int>(out.crossings.size()) - 1;
 }
 

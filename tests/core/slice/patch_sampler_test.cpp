@@ -248,5 +248,50 @@ TEST(TrimmedSampling, NoSampleOrCrossingLiesOutsideTheTrim) {
     EXPECT_GT(crossings, 0u) << "the plane crosses the kept halves of the walls";
 }
 
+// The chainer merges only shareable crossings (layer_samples.hpp): every
+// crossing that lies at the same point as another, on a patch's border, a
+// piece's border, a grid point on the plane, must say so. Every active tiny
+// patch of the sphere, torus, cone, box and two spheres, at ordinary heights,
+// at a touch height and on a face in the plane.
+TEST(SamplerCrossings, CrossingsAtOnePointAreAllShareable) {
+    const std::vector<std::pair<SolidKind, std::vector<double>>> cases{
+        {SolidKind::sphere, {20, 33.3, 40 - 1e-3}},  {SolidKind::torus, {5, 0.7, 10}},
+        {SolidKind::cone, {1e-3, 7.77, 15}},           {SolidKind::box, {5, 20}},
+        {SolidKind::two_spheres, {15, 15.01}}};
+    for (const double tau : {0.005, 0.02, 0.1})
+        for (const auto& [kind, heights] : cases) {
+            const Model model = testing::solid_model(kind);
+            const PatchIndex index = PatchIndex::build(model, SliceSettings{tau, 0.2});
+            for (const double z : heights) {
+                PatchIndex::Sweep sweep(index);
+                PatchSampler sampler;
+                LayerSamples out;
+                for (const TinyPatch* tiny : sweep.advance_to(z))
+                    sampler.sample(*tiny, model.bodies[static_cast<std::size_t>(tiny->body)].faces[static_cast<std::size_t>(tiny->face)],
+                                   z, tau, out);
+                std::vector<std::size_t> order(out.crossings.size());
+                for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+                auto position = [&](std::size_t k) { return out.crossings[k].position; };
+                std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+                    return position(a).x < position(b).x;
+                });
+                std::size_t coinciding = 0;
+                for (std::size_t a = 0; a < order.size(); ++a)
+                    for (std::size_t b = a + 1; b < order.size() && position(order[b]).x - position(order[a]).x <= 2e-7; ++b) {
+                        const Crossing& first = out.crossings[order[a]];
+                        const Crossing& second = out.crossings[order[b]];
+                        if (first.body != second.body || distance(first.position, second.position) > 2e-7) continue;
+                        ++coinciding;
+                        EXPECT_TRUE(first.shareable && second.shareable)
+                            << "tau " << tau << " z " << z << " at (" << first.position.x << ", " << first.position.y << ")";
+                    }
+                EXPECT_GT(out.crossings.size(), 0u) << "tau " << tau << " z " << z;
+                if (z == 5 || z == 20) {
+                    EXPECT_GT(coinciding, 0u) << "patch borders cross the contour";
+                }
+            }
+        }
+}
+
 }  // namespace
 }  // namespace lamina
