@@ -10,62 +10,68 @@ void CellNeighbours::build(const CellGrid& grid) {
     const std::size_t n = cells.size();
     table_.assign(n, std::array<int, 8>{-1, -1, -1, -1, -1, -1, -1, -1});
     if (n == 0) return;
+    // The cells in order of (iy, ix): a counting sort by row and a sort of
+    // each (short) row while the rows span a modest range, else one sort.
     int min_iy = cells[0].iy, max_iy = cells[0].iy;
     for (const Cell& cell : cells) {
         min_iy = std::min(min_iy, cell.iy);
         max_iy = std::max(max_iy, cell.iy);
     }
-    // Counting sort by row: row r's cells are by_row_[row_start_[r] … row_start_[r + 1]).
-    const auto rows = static_cast<std::size_t>(static_cast<long long>(max_iy) - min_iy + 1);
-    row_start_.assign(rows + 1, 0);
-    for (const Cell& cell : cells) ++row_start_[static_cast<std::size_t>(cell.iy - min_iy) + 1];
-    for (std::size_t r = 0; r < rows; ++r) row_start_[r + 1] += row_start_[r];
-    by_row_.resize(n);
-    {
-        std::vector<int> next(row_start_.begin(), row_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i)
-            by_row_[static_cast<std::size_t>(next[static_cast<std::size_t>(cells[i].iy - min_iy)]++)] =
-                static_cast<int>(i);
+    const auto row_range = static_cast<std::size_t>(static_cast<long long>(max_iy) - min_iy + 1);
+    sorted_.resize(n);
+    auto by_ix = [](const Entry& a, const Entry& b) { return a.ix < b.ix; };
+    if (row_range <= 4 * n + 65536) {
+        counts_.assign(row_range + 1, 0);
+        for (const Cell& cell : cells) ++counts_[static_cast<std::size_t>(cell.iy - min_iy) + 1];
+        for (std::size_t r = 0; r < row_range; ++r) counts_[r + 1] += counts_[r];
+        for (std::size_t i = 0; i < n; ++i) {
+            const Cell& cell = cells[i];
+            sorted_[static_cast<std::size_t>(counts_[static_cast<std::size_t>(cell.iy - min_iy)]++)] =
+                Entry{cell.iy, cell.ix, static_cast<int>(i)};
+        }
+        // counts_[r] is now the end of row r (its start is counts_[r − 1]).
+        for (std::size_t r = 0; r < row_range; ++r)
+            std::sort(sorted_.begin() + (r == 0 ? 0 : counts_[r - 1]), sorted_.begin() + counts_[r], by_ix);
+    } else {
+        for (std::size_t i = 0; i < n; ++i) sorted_[i] = Entry{cells[i].iy, cells[i].ix, static_cast<int>(i)};
+        std::sort(sorted_.begin(), sorted_.end(),
+                  [](const Entry& a, const Entry& b) { return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix; });
     }
-    auto ix_of = [&](int index) { return cells[static_cast<std::size_t>(index)].ix; };
-    for (std::size_t r = 0; r < rows; ++r)
-        std::sort(by_row_.begin() + row_start_[r], by_row_.begin() + row_start_[r + 1],
-                  [&](int a, int b) { return ix_of(a) < ix_of(b); });
     // Slot of (dx, dy) in neighbour_offsets: 3·(dx + 1) + (dy + 1), less one past the centre.
     auto slot = [](int dx, int dy) {
         const int k = 3 * (dx + 1) + (dy + 1);
         return static_cast<std::size_t>(k > 4 ? k - 1 : k);
     };
-    for (std::size_t r = 0; r < rows; ++r) {
-        const int begin = row_start_[r], end = row_start_[r + 1];
-        // Cursors into the row below (dy = −1) and above (dy = +1), if present.
-        for (int dy : {-1, 1}) {
-            const long long other = static_cast<long long>(r) + dy;
-            if (other < 0 || other >= static_cast<long long>(rows)) continue;
-            int cursor = row_start_[static_cast<std::size_t>(other)];
-            const int other_end = row_start_[static_cast<std::size_t>(other) + 1];
-            for (int p = begin; p < end; ++p) {
-                const int index = by_row_[static_cast<std::size_t>(p)];
-                const int ix = ix_of(index);
-                while (cursor < other_end && ix_of(by_row_[static_cast<std::size_t>(cursor)]) < ix - 1) ++cursor;
-                std::array<int, 8>& own = table_[static_cast<std::size_t>(index)];
-                for (int q = cursor; q < other_end; ++q) {
-                    const int neighbour = by_row_[static_cast<std::size_t>(q)];
-                    const int dx = ix_of(neighbour) - ix;
-                    if (dx > 1) break;
-                    own[slot(dx, dy)] = neighbour;
-                }
-            }
+    // Cells of row [begin, end) against the row [other, other_end) at dy.
+    auto link_rows = [&](std::size_t begin, std::size_t end, std::size_t other, std::size_t other_end, int dy) {
+        std::size_t cursor = other;
+        for (std::size_t p = begin; p < end; ++p) {
+            const Entry own = sorted_[p];
+            while (cursor < other_end && sorted_[cursor].ix < own.ix - 1) ++cursor;
+            std::array<int, 8>& neighbours = table_[static_cast<std::size_t>(own.index)];
+            for (std::size_t q = cursor; q < other_end && sorted_[q].ix <= own.ix + 1; ++q)
+                neighbours[slot(sorted_[q].ix - own.ix, dy)] = sorted_[q].index;
         }
-        // Along the row: the cells just before and after in ix order.
-        for (int p = begin; p + 1 < end; ++p) {
-            const int index = by_row_[static_cast<std::size_t>(p)];
-            const int next = by_row_[static_cast<std::size_t>(p + 1)];
-            if (ix_of(next) == ix_of(index) + 1) {
-                table_[static_cast<std::size_t>(index)][slot(1, 0)] = next;
-                table_[static_cast<std::size_t>(next)][slot(-1, 0)] = index;
+    };
+    // Walk the rows; each links with the row before it if that is iy − 1.
+    std::size_t previous_begin = 0, previous_end = 0;
+    bool has_previous = false;
+    for (std::size_t begin = 0; begin < n;) {
+        std::size_t end = begin + 1;
+        while (end < n && sorted_[end].iy == sorted_[begin].iy) ++end;
+        for (std::size_t p = begin; p + 1 < end; ++p)  // along the row
+            if (sorted_[p + 1].ix == sorted_[p].ix + 1) {
+                table_[static_cast<std::size_t>(sorted_[p].index)][slot(1, 0)] = sorted_[p + 1].index;
+                table_[static_cast<std::size_t>(sorted_[p + 1].index)][slot(-1, 0)] = sorted_[p].index;
             }
+        if (has_previous && sorted_[previous_begin].iy == sorted_[begin].iy - 1) {
+            link_rows(begin, end, previous_begin, previous_end, -1);
+            link_rows(previous_begin, previous_end, begin, end, 1);
         }
+        previous_begin = begin;
+        previous_end = end;
+        has_previous = true;
+        begin = end;
     }
 }
 

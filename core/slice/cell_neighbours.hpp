@@ -1,8 +1,8 @@
 // The 8 neighbours of every cell of a CellGrid, found in one sweep instead
-// of 8 hash lookups per cell: the cells are bucketed by row (a counting sort
-// on iy), each row is put in order of ix, and a walk along each row keeps a
-// cursor in the rows below and above it, so every cell's neighbours are read
-// from memory the walk is already at. Separation and gap filling visit every
+// of 8 hash lookups per cell: the cells are put in order of rows (a counting
+// sort on iy while the rows span a modest range) and of ix within a row, and
+// a walk along each row keeps a cursor in the row below it, so every cell's
+// neighbours are read from memory the walk is already at. Separation and gap filling visit every
 // neighbour of most cells; with the table they cost a sequential read each.
 // The table describes the grid's cells when it was built: a cell created
 // afterwards (CellGrid::at) is not in it.
@@ -31,8 +31,12 @@ public:
 
 private:
     std::vector<std::array<int, 8>> table_;
-    std::vector<int> row_start_;  // scratch, kept between builds
-    std::vector<int> by_row_;
+    // Scratch, kept between builds: the cells in order of (iy, ix).
+    struct Entry {
+        int iy, ix, index;
+    };
+    std::vector<Entry> sorted_;
+    std::vector<int> counts_;
 };
 
 }  // namespace lamina

@@ -47,6 +47,16 @@ TEST(CellNeighbours, ScatteredCellsAndNegativeIndicesMatchTheLookups) {
     expect_table_matches_lookups(grid);
 }
 
+TEST(CellNeighbours, CellsSpreadOverAHugeRangeOfRowsMatchTheLookups) {
+    // Rows 2·10⁸ apart (bodies a metre apart at τ = 0.005): no table per row.
+    CellGrid grid;
+    grid.reset(0.005);
+    for (int base : {-100000000, 0, 100000000})
+        for (int dy = 0; dy < 3; ++dy)
+            for (int dx = 0; dx < 4; ++dx) grid.at(base / 2 + dx, base + dy);
+    expect_table_matches_lookups(grid);
+}
+
 TEST(CellNeighbours, LoneCellsAndAnEmptyGridHaveNoNeighbours) {
     CellGrid grid;
     grid.reset(1);
