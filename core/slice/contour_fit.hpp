@@ -2,11 +2,18 @@
 // B-spline (periodic when closed) interpolating a subset of the contour's
 // exact points, chosen so that every point lies within τ/2 of the curve,
 // and its discretisation into a ring or polyline at chord error ≤ τ/4.
+// Where the section has a sharp corner (contour_corners.hpp: two faces
+// meeting, as a box's walls) the corner point is an exact C0 vertex of the
+// curve and of its ring, and the pieces between corners are fitted on their
+// own (a straight side between two corners is its chord): no rounding and no
+// overshoot there.
 //
-// Representation in ContourCurve (degree 3, uniform knots k_j = j − 3):
-// closed: control points c_0 … c_{n+2} with the first three repeated at the
-// end (c_{n} = c_0 …); open: n + 2 control points. The curve passes through
-// the chosen points at the integer parameters 0, 1, …
+// Representation in ContourCurve (contour_spline.hpp): degree 3, uniform
+// knots k_j = j − 3; closed: control points c_0 … c_{N+2} with the first
+// three repeated at the end; open: N + 3 control points (N segments). The
+// curve passes through the chosen points at integer parameters (without
+// corners at 0, 1, …; a corner is a triple control point, and a span next to
+// it two segments long).
 #pragma once
 
 #include <cstddef>
@@ -48,8 +55,9 @@ FittedContour fit_contour_from_subset(const std::vector<Vec2>& points, bool clos
 // points, true, τ / 8, 0), from its k-th point to the next) when
 // near_spans[k] or a neighbouring span's flag is set. There the ring runs
 // through the exact points, as another contour along the same curve does, so
-// the union leaves no notch between them; the other spans follow the
-// curvature, graded towards the short ones.
+// the union leaves no notch between them (points within τ/4 of a corner
+// count as the corner); the other spans follow the curvature, graded
+// towards the short ones.
 FittedContour fit_contour_exact_where(const std::vector<Vec2>& points, double tolerance,
                                       const std::vector<std::size_t>& chord_subset_of_points,
                                       const std::vector<bool>& near_spans);

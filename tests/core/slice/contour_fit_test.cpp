@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace lamina {
 namespace {
@@ -89,12 +91,17 @@ TEST(ContourFit, TinyLoopKeepsEnoughPointsToStayALoop) {
 }
 
 TEST(ContourFit, ClosedCurvePassesThroughEveryPointOfASmallInput) {
-    // Fewer points than a loop keeps: each is interpolated at its integer parameter.
+    // Fewer points than a loop keeps: each is interpolated at an integer
+    // parameter, in order round the loop (point 0, which turns 117° between
+    // neighbours turning 19° and 23°, is a corner: two more segments).
     std::vector<Vec2> points = {{0, 0}, {1, 0.2}, {2.5, 0}, {3, 1}, {2.2, 2.4}, {1, 2}, {0.3, 1.1}};
     FittedContour fit = fit_contour(points, true, 0.5);
-    ASSERT_EQ(curve_segments(fit.curve), static_cast<int>(points.size()));
-    for (std::size_t i = 0; i < points.size(); ++i)
-        EXPECT_LT(distance(evaluate_curve(fit.curve, static_cast<double>(i)), points[i]), 1e-12) << i;
+    ASSERT_EQ(curve_segments(fit.curve), static_cast<int>(points.size()) + 2);
+    int u = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        while (u < curve_segments(fit.curve) && distance(evaluate_curve(fit.curve, u), points[i]) > 1e-12) ++u;
+        EXPECT_LT(u, curve_segments(fit.curve)) << "point " << i << " is not on the curve at an integer parameter";
+    }
 }
 
 TEST(ContourFit, OpenCurvePassesThroughEveryPointOfASmallInput) {
@@ -156,6 +163,131 @@ TEST(ContourFit, ALongStraightSideKeepsItsCornersAndFewPoints) {
         EXPECT_LT(nearest, 1e-12);
     }
     for (const Vec2& p : fit.polyline) EXPECT_LT(std::max(std::abs(p.x) - 20, std::abs(p.y) - 15), tau / 4);
+}
+
+// The closed polygon's sides sampled from each vertex: the vertex, a point
+// `near` after it, then points `step` apart up to `far` before the next
+// vertex (the sampler's coarse crossings leave a box's corners so: 0.0094
+// and 0.028 mm at τ = 0.02).
+std::vector<Vec2> polygon_points(const std::vector<Vec2>& vertices, double step, double near, double far) {
+    std::vector<Vec2> points;
+    for (std::size_t v = 0; v < vertices.size(); ++v) {
+        const Vec2 a = vertices[v], b = vertices[(v + 1) % vertices.size()];
+        const double length = distance(a, b);
+        points.push_back(a);
+        for (double s = near; s < length - far + 1e-12; s += step) points.push_back(a + (b - a) * (s / length));
+    }
+    return points;
+}
+
+std::vector<Vec2> rotated(std::vector<Vec2> points, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (Vec2& p : points) p = {c * p.x - s * p.y, s * p.x + c * p.y};
+    return points;
+}
+
+TEST(ContourFit, PolygonsWithUnevenPointsAtTheirCornersFitToTheExactPolygon) {
+    const std::vector<std::vector<Vec2>> polygons = {
+        {{-15, -11.25}, {15, -11.25}, {15, 11.25}, {-15, 11.25}},     // the box at z = 5
+        {{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {0, 3}},             // an L, one corner reflex
+        {{0, 0}, {3, 0.5}, {0.7, 2}}};                                // a triangle
+    for (const std::vector<Vec2>& polygon : polygons)
+        for (double tau : {0.005, 0.02, 0.1})
+            for (double angle : {0.0, 0.6}) {
+                const std::vector<Vec2> corners = rotated(polygon, angle);
+                const std::vector<Vec2> points = rotated(polygon_points(polygon, 1.875 * tau, 0.47 * tau, 1.4 * tau), angle);
+                const FittedContour fit = fit_contour(points, true, tau);
+                const std::string where = "τ " + std::to_string(tau) + ", rotated " + std::to_string(angle) + ", " +
+                                          std::to_string(polygon.size()) + " corners";
+                EXPECT_LT(fit.max_deviation, 1e-9) << where;
+                ASSERT_EQ(fit.polyline.size(), corners.size()) << where;
+                for (const Vec2& corner : corners) {
+                    double nearest = 1e300;
+                    for (const Vec2& p : fit.polyline) nearest = std::min(nearest, distance(p, corner));
+                    EXPECT_LT(nearest, 1e-12) << where;
+                }
+                // The curve itself is the polygon: densely evaluated, on its sides.
+                const int segments = curve_segments(fit.curve);
+                for (int k = 0; k <= 16 * segments; ++k) {
+                    const Vec2 p = evaluate_curve(fit.curve, k / 16.0);
+                    double off = 1e300;
+                    for (std::size_t v = 0; v < corners.size(); ++v) {
+                        const Vec2 a = corners[v], b = corners[(v + 1) % corners.size()];
+                        const double t = std::clamp(dot(p - a, b - a) / dot(b - a, b - a), 0.0, 1.0);
+                        off = std::min(off, distance(p, a + (b - a) * t));
+                    }
+                    ASSERT_LT(off, 1e-9) << where << ", u = " << k / 16.0;
+                }
+            }
+}
+
+TEST(ContourFit, AHalfDiscKeepsItsCornersAndNeitherPieceOvershootsThem) {
+    // The diameter from (−5, 0) to (5, 0) and the arc back over y > 0, points
+    // 0.0375 apart, the arc's first 0.0094 from the corner.
+    for (double tau : {0.005, 0.02, 0.1}) {
+        const double r = 5, step = 1.875 * tau;
+        std::vector<Vec2> points;
+        for (double x = -r; x < r - 1.4 * tau; x += step) points.push_back({x, 0});
+        points.push_back({r, 0});
+        for (double s = 0.47 * tau; s < kPi * r - 1.4 * tau; s += step) points.push_back({r * std::cos(s / r), r * std::sin(s / r)});
+        const FittedContour fit = fit_contour(points, true, tau);
+        EXPECT_LE(fit.max_deviation, tau / 2);
+        for (const Vec2 corner : {Vec2{r, 0}, Vec2{-r, 0}}) {
+            double nearest = 1e300;
+            for (const Vec2& p : fit.polyline) nearest = std::min(nearest, distance(p, corner));
+            EXPECT_LT(nearest, 1e-12) << "τ " << tau;
+        }
+        // Never below the diameter; beyond the circle by no more than the
+        // fit by curvature strays between its points anyway (a few hundredths
+        // of τ: a whole circle's fit from the same points, 0.042τ at τ = 0.02);
+        // the ring within τ/4 of the half disc's boundary.
+        const int segments = curve_segments(fit.curve);
+        double below = 0, beyond = 0;
+        for (int k = 0; k <= 64 * segments; ++k) {
+            const Vec2 p = evaluate_curve(fit.curve, k / 64.0);
+            below = std::max(below, -p.y);
+            beyond = std::max(beyond, norm(p) - r);
+        }
+        EXPECT_LT(below, 1e-12) << "τ " << tau;
+        EXPECT_LT(beyond, tau / 20) << "τ " << tau;
+        for (const Vec2& p : fit.polyline) EXPECT_LT(std::min(std::abs(p.y), std::abs(norm(p) - r)), tau / 4) << "τ " << tau;
+    }
+}
+
+TEST(ContourFit, ASmallCircleCoarselySampledIsNotCornered) {
+    // Radius τ, points 0.5τ apart (a turn of 29° at each): one smooth periodic curve.
+    const double tau = 0.02;
+    const FittedContour fit = fit_contour(circle(tau, 13), true, tau);
+    const int segments = curve_segments(fit.curve);
+    for (int u = 0; u < segments; ++u) {
+        const double h = 1e-6;
+        const Vec2 p = evaluate_curve(fit.curve, u), before = p - evaluate_curve(fit.curve, u > 0 ? u - h : segments - h);
+        const Vec2 after = evaluate_curve(fit.curve, u + h) - p;
+        EXPECT_LT(std::abs(cross(before, after)) / (norm(before) * norm(after)), 1e-4) << "a kink at u = " << u;
+    }
+    EXPECT_LT(max_radial_error(fit.polyline, tau), tau / 4);
+}
+
+TEST(ContourFit, AnOpenContourKeepsItsCornerExact) {
+    // An L from (0, 1) down to the corner (0, 0) and on to (1, 0), unevenly spaced at the corner.
+    const double tau = 0.02;
+    std::vector<Vec2> points;
+    for (double y = 1; y > 0.028; y -= 0.0375) points.push_back({0, y});
+    points.push_back({0, 0});
+    for (double x = 0.0094; x < 1; x += 0.0375) points.push_back({x, 0});
+    points.push_back({1, 0});
+    const FittedContour fit = fit_contour(points, false, tau, SpanLength::short_spans);
+    EXPECT_FALSE(fit.curve.closed);
+    EXPECT_LT(fit.max_deviation, 1e-9);
+    bool corner = false;
+    for (const Vec2& p : fit.polyline) {
+        EXPECT_LT(std::min(std::abs(p.x), std::abs(p.y)), 1e-12) << "off the L: " << p.x << ", " << p.y;
+        EXPECT_GT(std::min(p.x, p.y), -1e-12) << "beyond the corner: " << p.x << ", " << p.y;
+        corner = corner || norm(p) < 1e-12;
+    }
+    EXPECT_TRUE(corner);
+    EXPECT_LT(distance(fit.polyline.front(), points.front()), 1e-12);
+    EXPECT_LT(distance(fit.polyline.back(), points.back()), 1e-12);
 }
 
 }  // namespace

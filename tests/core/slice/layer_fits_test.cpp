@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -96,6 +97,43 @@ TEST(LayerFits, AnOpenContourGetsShortSpans) {
     const std::vector<FittedContour> fits = fit_layer_contours({arc}, {}, kTau);
     ASSERT_EQ(fits.size(), 1u);
     EXPECT_GE(static_cast<double>(fits[0].polyline.size()), kPi * 10 / (2 * kTau));
+}
+
+TEST(LayerFits, ARectangleBesideAFaceInThePlaneKeepsItsCornersExact) {
+    // [0, 10] × [0, 5], points 0.0375 apart, 0.0094 and 0.028 from each
+    // corner (the sampler's coarse crossings); a face in the plane 0.005
+    // beyond its right side.
+    const Vec2 corners[] = {{0, 0}, {10, 0}, {10, 5}, {0, 5}};
+    Contour rectangle;
+    for (int c = 0; c < 4; ++c) {
+        const Vec2 a = corners[c], b = corners[(c + 1) % 4];
+        const double length = distance(a, b);
+        rectangle.points.push_back(a);
+        for (double s = 0.0094; s < length - 0.028 + 1e-12; s += 0.0375) rectangle.points.push_back(a + (b - a) * (s / length));
+    }
+    const Ring face{{10.005, -1}, {20, -1}, {20, 6}, {10.005, 6}};
+    const std::vector<FittedContour> fits = fit_layer_contours({rectangle}, {&face}, kTau);
+    ASSERT_EQ(fits.size(), 1u);
+    const Ring& ring = fits[0].polyline;
+    for (const Vec2& corner : corners) {
+        double nearest = 1e300;
+        for (const Vec2& p : ring) nearest = std::min(nearest, distance(p, corner));
+        EXPECT_LT(nearest, 1e-12) << corner.x << ", " << corner.y;
+    }
+    for (const Vec2& p : ring)
+        EXPECT_LT(std::min({std::abs(p.x), std::abs(p.x - 10), std::abs(p.y), std::abs(p.y - 5)}), 1e-12)
+            << "off the rectangle: " << p.x << ", " << p.y;
+    // The curve too, between the points: no overshoot at the corners.
+    const int segments = curve_segments(fits[0].curve);
+    for (int k = 0; k <= 8 * segments; ++k) {
+        const Vec2 p = evaluate_curve(fits[0].curve, k / 8.0);
+        ASSERT_LT(std::min({std::abs(p.x), std::abs(p.x - 10), std::abs(p.y), std::abs(p.y - 5)}), 1e-9)
+            << "off the rectangle at u = " << k / 8.0 << ": " << p.x << ", " << p.y;
+        ASSERT_TRUE(p.x > -1e-9 && p.x < 10 + 1e-9 && p.y > -1e-9 && p.y < 5 + 1e-9)
+            << "beyond a corner at u = " << k / 8.0 << ": " << p.x << ", " << p.y;
+    }
+    // Beside the face, every exact point (but those within τ/4 of a corner).
+    EXPECT_LE(longest_edge_where(ring, [](Vec2 p) { return p.x > 10 - 1e-9 && p.y > 0.1 && p.y < 4.9; }), 0.0375 + 1e-9);
 }
 
 }  // namespace
