@@ -122,18 +122,26 @@ std::vector<std::size_t> contour_corners(const std::vector<Vec2>& points, bool c
     const Walk walk(points, closed, radius);
     std::vector<std::vector<std::size_t>> clusters;
     const double cos_min2 = std::cos(min_turn) * std::cos(min_turn), radius2 = radius * radius;
+    // Most points have both neighbours beyond the radius and turn less than
+    // min_turn (dot(a, b) ≥ cos(min_turn) |a| |b| > 0): one tight pass
+    // keeps the others for the full test.
+    std::vector<std::size_t> sharp(n);  // written without a call in the loop
+    std::size_t sharp_count = 0;
+    const Vec2* p = points.data();
     const std::size_t first = closed ? 0 : 1, end = closed ? n : n - 1;
-    Vec2 a = points[first] - points[first == 0 ? n - 1 : first - 1];  // the edge into point i
+    Vec2 a = p[first] - p[first == 0 ? n - 1 : first - 1];  // the edge into point i
     double aa = dot(a, a);
     for (std::size_t i = first; i < end; ++i) {
-        // Most points: both neighbours beyond the radius, turning less than
-        // min_turn (dot(a, b) ≥ cos(min_turn) |a| |b| > 0).
-        const Vec2 b = points[i + 1 == n ? 0 : i + 1] - points[i];
+        const Vec2 b = p[i + 1 == n ? 0 : i + 1] - p[i];
         const double bb = dot(b, b), ab = dot(a, b);
-        const bool smooth = aa > radius2 && bb > radius2 && ab > 0 && ab * ab >= cos_min2 * aa * bb;
+        sharp[sharp_count] = i;
+        sharp_count += !(aa > radius2 && bb > radius2 && ab > 0 && ab * ab >= cos_min2 * aa * bb);
         a = b;
         aa = bb;
-        if (smooth || !is_corner_point(walk, i)) continue;
+    }
+    sharp.resize(sharp_count);
+    for (std::size_t i : sharp) {
+        if (!is_corner_point(walk, i)) continue;
         // Next to the previous corner point (within twice the radius: both
         // within the radius of one corner): the same cluster.
         const bool joins = !clusters.empty() && [&] {
