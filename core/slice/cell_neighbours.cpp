@@ -10,28 +10,33 @@ void CellNeighbours::build(const CellGrid& grid) {
     const std::size_t n = cells.size();
     table_.assign(n, std::array<int, 8>{-1, -1, -1, -1, -1, -1, -1, -1});
     if (n == 0) return;
-    // The cells in order of (iy, ix): a counting sort by row and a sort of
-    // each (short) row while the rows span a modest range, else one sort.
-    int min_iy = cells[0].iy, max_iy = cells[0].iy;
+    // The cells in order of (iy, ix): two stable counting sorts (by ix, then
+    // by iy) while the indices span a modest range, else one sort.
+    int min_ix = cells[0].ix, max_ix = cells[0].ix, min_iy = cells[0].iy, max_iy = cells[0].iy;
     for (const Cell& cell : cells) {
+        min_ix = std::min(min_ix, cell.ix);
+        max_ix = std::max(max_ix, cell.ix);
         min_iy = std::min(min_iy, cell.iy);
         max_iy = std::max(max_iy, cell.iy);
     }
-    const auto row_range = static_cast<std::size_t>(static_cast<long long>(max_iy) - min_iy + 1);
+    const auto x_range = static_cast<std::size_t>(static_cast<long long>(max_ix) - min_ix + 1);
+    const auto y_range = static_cast<std::size_t>(static_cast<long long>(max_iy) - min_iy + 1);
+    const std::size_t modest = 4 * n + 65536;
     sorted_.resize(n);
-    auto by_ix = [](const Entry& a, const Entry& b) { return a.ix < b.ix; };
-    if (row_range <= 4 * n + 65536) {
-        counts_.assign(row_range + 1, 0);
-        for (const Cell& cell : cells) ++counts_[static_cast<std::size_t>(cell.iy - min_iy) + 1];
-        for (std::size_t r = 0; r < row_range; ++r) counts_[r + 1] += counts_[r];
+    if (x_range <= modest && y_range <= modest) {
+        by_ix_.resize(n);
+        counts_.assign(x_range + 1, 0);
+        for (const Cell& cell : cells) ++counts_[static_cast<std::size_t>(cell.ix - min_ix) + 1];
+        for (std::size_t k = 0; k < x_range; ++k) counts_[k + 1] += counts_[k];
         for (std::size_t i = 0; i < n; ++i) {
             const Cell& cell = cells[i];
-            sorted_[static_cast<std::size_t>(counts_[static_cast<std::size_t>(cell.iy - min_iy)]++)] =
+            by_ix_[static_cast<std::size_t>(counts_[static_cast<std::size_t>(cell.ix - min_ix)]++)] =
                 Entry{cell.iy, cell.ix, static_cast<int>(i)};
         }
-        // counts_[r] is now the end of row r (its start is counts_[r − 1]).
-        for (std::size_t r = 0; r < row_range; ++r)
-            std::sort(sorted_.begin() + (r == 0 ? 0 : counts_[r - 1]), sorted_.begin() + counts_[r], by_ix);
+        counts_.assign(y_range + 1, 0);
+        for (const Entry& e : by_ix_) ++counts_[static_cast<std::size_t>(e.iy - min_iy) + 1];
+        for (std::size_t k = 0; k < y_range; ++k) counts_[k + 1] += counts_[k];
+        for (const Entry& e : by_ix_) sorted_[static_cast<std::size_t>(counts_[static_cast<std::size_t>(e.iy - min_iy)]++)] = e;
     } else {
         for (std::size_t i = 0; i < n; ++i) sorted_[i] = Entry{cells[i].iy, cells[i].ix, static_cast<int>(i)};
         std::sort(sorted_.begin(), sorted_.end(),

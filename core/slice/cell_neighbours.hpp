@@ -1,11 +1,11 @@
 // The 8 neighbours of every cell of a CellGrid, found in one sweep instead
-// of 8 hash lookups per cell: the cells are put in order of rows (a counting
-// sort on iy while the rows span a modest range) and of ix within a row, and
-// a walk along each row keeps a cursor in the row below it, so every cell's
-// neighbours are read from memory the walk is already at. Separation and gap filling visit every
-// neighbour of most cells; with the table they cost a sequential read each.
-// The table describes the grid's cells when it was built: a cell created
-// afterwards (CellGrid::at) is not in it.
+// of 8 hash lookups per cell: the cells are put in order of rows and of ix
+// within a row (two counting sorts while the indices span a modest range),
+// and a walk along each row keeps a cursor in the row below it, so every
+// cell's neighbours are read from memory the walk is already at. Separation
+// and gap filling visit every neighbour of most cells; with the table they
+// cost a sequential read each. The table describes the grid's cells when it
+// was built: a cell created afterwards (CellGrid::at) is not in it.
 #pragma once
 
 #include <array>
@@ -35,7 +35,7 @@ private:
     struct Entry {
         int iy, ix, index;
     };
-    std::vector<Entry> sorted_;
+    std::vector<Entry> sorted_, by_ix_;
     std::vector<int> counts_;
 };
 
