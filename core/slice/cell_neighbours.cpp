@@ -4,6 +4,19 @@
 #include <algorithm>
 
 namespace lamina {
+namespace {
+
+// Stable counting sort of `from` into `to` by key(entry), in [0, range).
+template <typename Entry, typename Key>
+void counting_sort(const std::vector<Entry>& from, std::vector<Entry>& to, std::size_t range, Key key,
+                   std::vector<int>& counts) {
+    counts.assign(range + 1, 0);
+    for (const Entry& e : from) ++counts[static_cast<std::size_t>(key(e)) + 1];
+    for (std::size_t k = 0; k < range; ++k) counts[k + 1] += counts[k];
+    for (const Entry& e : from) to[static_cast<std::size_t>(counts[static_cast<std::size_t>(key(e))]++)] = e;
+}
+
+}  // namespace
 
 void CellNeighbours::build(const CellGrid& grid) {
     const std::vector<Cell>& cells = grid.cells();
@@ -23,22 +36,12 @@ void CellNeighbours::build(const CellGrid& grid) {
     const auto y_range = static_cast<std::size_t>(static_cast<long long>(max_iy) - min_iy + 1);
     const std::size_t modest = 4 * n + 65536;
     sorted_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) sorted_[i] = Entry{cells[i].iy, cells[i].ix, static_cast<int>(i)};
     if (x_range <= modest && y_range <= modest) {
         by_ix_.resize(n);
-        counts_.assign(x_range + 1, 0);
-        for (const Cell& cell : cells) ++counts_[static_cast<std::size_t>(cell.ix - min_ix) + 1];
-        for (std::size_t k = 0; k < x_range; ++k) counts_[k + 1] += counts_[k];
-        for (std::size_t i = 0; i < n; ++i) {
-            const Cell& cell = cells[i];
-            by_ix_[static_cast<std::size_t>(counts_[static_cast<std::size_t>(cell.ix - min_ix)]++)] =
-                Entry{cell.iy, cell.ix, static_cast<int>(i)};
-        }
-        counts_.assign(y_range + 1, 0);
-        for (const Entry& e : by_ix_) ++counts_[static_cast<std::size_t>(e.iy - min_iy) + 1];
-        for (std::size_t k = 0; k < y_range; ++k) counts_[k + 1] += counts_[k];
-        for (const Entry& e : by_ix_) sorted_[static_cast<std::size_t>(counts_[static_cast<std::size_t>(e.iy - min_iy)]++)] = e;
+        counting_sort(sorted_, by_ix_, x_range, [&](const Entry& e) { return e.ix - min_ix; }, counts_);
+        counting_sort(by_ix_, sorted_, y_range, [&](const Entry& e) { return e.iy - min_iy; }, counts_);
     } else {
-        for (std::size_t i = 0; i < n; ++i) sorted_[i] = Entry{cells[i].iy, cells[i].ix, static_cast<int>(i)};
         std::sort(sorted_.begin(), sorted_.end(),
                   [](const Entry& a, const Entry& b) { return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix; });
     }
@@ -60,7 +63,6 @@ void CellNeighbours::build(const CellGrid& grid) {
     };
     // Walk the rows; each links with the row before it if that is iy − 1.
     std::size_t previous_begin = 0, previous_end = 0;
-    bool has_previous = false;
     for (std::size_t begin = 0; begin < n;) {
         std::size_t end = begin + 1;
         while (end < n && sorted_[end].iy == sorted_[begin].iy) ++end;
@@ -69,13 +71,12 @@ void CellNeighbours::build(const CellGrid& grid) {
                 table_[static_cast<std::size_t>(sorted_[p].index)][slot(1, 0)] = sorted_[p + 1].index;
                 table_[static_cast<std::size_t>(sorted_[p + 1].index)][slot(-1, 0)] = sorted_[p].index;
             }
-        if (has_previous && sorted_[previous_begin].iy == sorted_[begin].iy - 1) {
+        if (begin > 0 && sorted_[previous_begin].iy == sorted_[begin].iy - 1) {
             link_rows(begin, end, previous_begin, previous_end, -1);
             link_rows(previous_begin, previous_end, begin, end, 1);
         }
         previous_begin = begin;
         previous_end = end;
-        has_previous = true;
         begin = end;
     }
 }

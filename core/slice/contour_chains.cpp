@@ -51,8 +51,8 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
                                            std::vector<Vec2>* degenerate_points) {
     // 1. Merge coinciding crossings into nodes (only shareable ones can
     // coincide): exact match of the position rounded to 1e-7 mm (open
-    // addressing, reused). Two copies of one point
-    // that round differently are joined by the gap bridging below.
+    // addressing, reused). Two copies of one point that round differently
+    // are joined by the gap bridging below.
     node_of_.assign(samples.crossings.size(), -1);
     next_crossing_.assign(samples.crossings.size(), -1);
     node_position_.clear();
@@ -64,14 +64,19 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         table_.assign(capacity, Slot{});
         stamp_ = 1;
     }
+    // A node of its own for crossing c.
+    auto new_node = [&](std::size_t c) {
+        const Crossing& crossing = samples.crossings[c];
+        node_position_.push_back(crossing.position);
+        node_first_crossing_.push_back(static_cast<int>(c));
+        node_on_vertex_.push_back(crossing.on_vertex ? 1 : 0);
+        return static_cast<int>(node_position_.size()) - 1;
+    };
     for (std::size_t c = 0; c < samples.crossings.size(); ++c) {
         const Crossing& crossing = samples.crossings[c];
         if (crossing.body != body) continue;
-        if (!crossing.shareable) {  // no other crossing lies here: a node of its own
-            node_of_[c] = static_cast<int>(node_position_.size());
-            node_position_.push_back(crossing.position);
-            node_first_crossing_.push_back(static_cast<int>(c));
-            node_on_vertex_.push_back(0);
+        if (!crossing.shareable) {  // no other crossing lies here
+            node_of_[c] = new_node(c);
             continue;
         }
         const long long kx = round_to_integer(crossing.position.x / merge_distance_mm);
@@ -82,10 +87,7 @@ std::vector<Contour> ContourChainer::build(const LayerSamples& samples, int body
         Slot& entry = table_[slot];
         int found = entry.stamp == stamp_ ? entry.node : -1;
         if (found < 0) {
-            found = static_cast<int>(node_position_.size());
-            node_position_.push_back(crossing.position);
-            node_first_crossing_.push_back(static_cast<int>(c));
-            node_on_vertex_.push_back(crossing.on_vertex ? 1 : 0);
+            found = new_node(c);
             entry = {kx, ky, found, stamp_};
         } else {
             auto f = static_cast<std::size_t>(found);

@@ -182,13 +182,13 @@ std::vector<Region> union_regions(const std::vector<Ring>& loops,
         // Planar where the union of the in-plane outlines overlaps the region.
         const ClipperLib::Paths& planar_union = planar;
         for (Region& region : regions) {
+            const ClipperLib::Path outer = to_path(region.outer, false);
             for (const auto& path : planar_union) {
                 if (!ClipperLib::Orientation(path) || path.empty()) continue;
                 // A vertex of the planar union lies on or inside exactly one
                 // region. On its boundary, rounding may put it a unit outside
                 // (a contour through the same edge's exact points, between
                 // them): a few vertices spread along the path are asked.
-                const ClipperLib::Path outer = to_path(region.outer, false);
                 const std::size_t probes = std::min<std::size_t>(path.size(), 16);
                 bool inside = false;
                 for (std::size_t k = 0; k < probes && !inside; ++k)
