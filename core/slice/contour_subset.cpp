@@ -53,8 +53,6 @@ private:
     Vec2 clockwise_{0, 0}, counter_clockwise_{0, 0};
 };
 
-double length_of(Vec2 v) { return std::sqrt(dot(v, v)); }
-
 }  // namespace
 
 namespace {
@@ -165,7 +163,7 @@ void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_sp
     auto end_of = [&](std::size_t k) { return k + 1 < m ? chosen[k + 1] : chosen[0] + n; };
     auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
     std::vector<double> length(spans);
-    for (std::size_t k = 0; k < spans; ++k) length[k] = length_of(at(end_of(k)) - at(chosen[k]));
+    for (std::size_t k = 0; k < spans; ++k) length[k] = norm(at(end_of(k)) - at(chosen[k]));
     // The longest piece allowed at each vertex: corner_span / θ at a turn of
     // θ (at least corner_span), and twice the shorter span meeting there
     // (counted as at least corner_span / 2). Open ends and corners: no limit.
@@ -190,7 +188,7 @@ void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_sp
         const Vec2 origin = at(from);
         std::size_t i = from + 1;
         for (double cut : graded_cuts(length[k], start_piece, end_piece)) {
-            while (i < to && length_of(at(i) - origin) < cut) ++i;
+            while (i < to && norm(at(i) - origin) < cut) ++i;
             if (i >= to) break;
             if (i != graded.back()) graded.push_back(i);
         }
@@ -200,39 +198,57 @@ void grade_subset(const std::vector<Vec2>& points, bool closed, double corner_sp
     wrap_increasing(n, chosen);
 }
 
+namespace {
+
+// Whether every point strictly between `from` and `to` (to > from; either
+// may be ≥ n: wrapped) lies within `chord_tolerance` of their chord.
+bool chord_holds(const std::vector<Vec2>& points, std::size_t from, std::size_t to, double chord_tolerance) {
+    const std::size_t n = points.size();
+    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
+    const Vec2 p = at(from), q = at(to);
+    for (std::size_t k = from + 1; k < to; ++k)
+        if (segment_distance_squared(at(k), p, q) > chord_tolerance * chord_tolerance) return false;
+    return true;
+}
+
+// The point strictly between `from` and `to` (wrapped as above) whose
+// distances to both are most nearly equal; `from` when none lies between.
+std::size_t even_split(const std::vector<Vec2>& points, std::size_t from, std::size_t to) {
+    const std::size_t n = points.size();
+    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
+    std::size_t best = from;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t i = from + 1; i < to; ++i) {
+        const double gap = std::abs(norm(at(i) - at(from)) - norm(at(to) - at(i)));
+        if (gap < best_gap) {
+            best_gap = gap;
+            best = i;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
 void balance_closing_span(const std::vector<Vec2>& points, double chord_tolerance,
                           std::vector<std::size_t>& chosen) {
     const std::size_t n = points.size(), m = chosen.size();
     if (m < 3) return;
     const std::size_t first = chosen[m - 2], middle = chosen[m - 1];
     const Vec2 a = points[first], b = points[0];
-    if (2 * length_of(b - points[middle]) >= length_of(points[middle] - a)) return;  // not short
+    if (2 * norm(b - points[middle]) >= norm(points[middle] - a)) return;  // not short
     // The last two spans, from chosen[m − 2] round to point 0, split where
     // the distances to both ends are most nearly equal, if both halves
     // still hold their points within the chord tolerance.
-    std::size_t best = middle;
-    double best_gap = std::numeric_limits<double>::infinity();
-    for (std::size_t i = first + 1; i < n; ++i) {
-        const double gap = std::abs(length_of(points[i] - a) - length_of(b - points[i]));
-        if (gap < best_gap) {
-            best_gap = gap;
-            best = i;
-        }
-    }
-    auto within = [&](std::size_t from, std::size_t to) {  // to may be n: point 0
-        const Vec2 p = points[from], q = points[to < n ? to : 0];
-        for (std::size_t k = from + 1; k < to; ++k)
-            if (segment_distance_squared(points[k], p, q) > chord_tolerance * chord_tolerance) return false;
-        return true;
-    };
-    if (within(first, best) && within(best, n)) chosen[m - 1] = best;
+    const std::size_t best = even_split(points, first, n);  // middle lies between: some point does
+    if (chord_holds(points, first, best, chord_tolerance) && chord_holds(points, best, n, chord_tolerance))
+        chosen[m - 1] = best;
 }
 
 void balance_corner_spans(const std::vector<Vec2>& points, bool closed, const std::vector<std::size_t>& corners,
                           double cluster_radius, double chord_tolerance, std::vector<std::size_t>& chosen) {
     const std::size_t n = points.size(), m = chosen.size();
     if (m < 3 || corners.empty()) return;
-    auto at = [&](std::size_t i) { return points[i < n ? i : i - n]; };
     std::vector<bool> alive(m, true), corner(m, false);
     for (std::size_t k = 0; k < m; ++k) corner[k] = std::binary_search(corners.begin(), corners.end(), chosen[k]);
     // The next live position from p in direction step (±1), if any.
@@ -250,13 +266,6 @@ void balance_corner_spans(const std::vector<Vec2>& points, bool closed, const st
         }
         return std::nullopt;
     };
-    // Every point strictly between from and to (to > from, maybe ≥ n) within the tolerance of their chord.
-    auto within = [&](std::size_t from, std::size_t to) {
-        const Vec2 p = at(from), q = at(to);
-        for (std::size_t k = from + 1; k < to; ++k)
-            if (segment_distance_squared(at(k), p, q) > chord_tolerance * chord_tolerance) return false;
-        return true;
-    };
     for (std::size_t p = 0; p < m; ++p) {
         if (!corner[p]) continue;
         for (int step : {+1, -1}) {
@@ -272,25 +281,19 @@ void balance_corner_spans(const std::vector<Vec2>& points, bool closed, const st
             const auto far = next_alive(*near, step);
             if (!far || *far == p) continue;
             const Vec2 c = points[chosen[p]], a = points[chosen[*near]], b = points[chosen[*far]];
-            if (2 * length_of(a - c) >= length_of(b - a)) continue;
+            if (2 * norm(a - c) >= norm(b - a)) continue;
             // The stretch from the corner to the far point, in the contour's direction.
             const std::size_t lo = step > 0 ? chosen[p] : chosen[*far];
             std::size_t hi = step > 0 ? chosen[*far] : chosen[p];
             if (hi <= lo) hi += n;
-            if (within(lo, hi)) {
+            if (chord_holds(points, lo, hi, chord_tolerance)) {
                 alive[*near] = false;
                 continue;
             }
-            std::size_t best = 0;
-            double best_gap = std::numeric_limits<double>::infinity();
-            for (std::size_t i = lo + 1; i < hi; ++i) {
-                const double gap = std::abs(length_of(at(i) - at(lo)) - length_of(at(hi) - at(i)));
-                if (gap < best_gap) {
-                    best_gap = gap;
-                    best = i;
-                }
-            }
-            if (best != 0 && within(lo, best) && within(best, hi)) chosen[*near] = best < n ? best : best - n;
+            const std::size_t best = even_split(points, lo, hi);
+            if (best != lo && chord_holds(points, lo, best, chord_tolerance) &&
+                chord_holds(points, best, hi, chord_tolerance))
+                chosen[*near] = best < n ? best : best - n;
         }
     }
     std::size_t kept = 0;
