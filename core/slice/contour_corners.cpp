@@ -46,9 +46,12 @@ public:
     std::optional<Turn> turn(std::size_t i) const {
         const auto before = beyond(i, -1), after = beyond(i, +1);
         if (!before || !after) return std::nullopt;
-        const Vec2 a = points_[i] - points_[*before], b = points_[*after] - points_[i];
-        return Turn{std::atan2(std::abs(cross(a, b)), dot(a, b)), std::sqrt(dot(a, a)), std::sqrt(dot(b, b)),
-                    *before, *after};
+        return turn_between(*before, i, *after);
+    }
+    // The turn at i between the arms from `before` and to `after`.
+    Turn turn_between(std::size_t before, std::size_t i, std::size_t after) const {
+        const Vec2 a = points_[i] - points_[before], b = points_[after] - points_[i];
+        return Turn{std::atan2(std::abs(cross(a, b)), dot(a, b)), norm(a), norm(b), before, after};
     }
 
     const Vec2& operator[](std::size_t i) const { return points_[i]; }
@@ -67,16 +70,16 @@ bool is_corner_point(const Walk& walk, std::size_t i) {
     const Vec2 a = walk[i] - walk[*before], b = walk[*after] - walk[i];
     const double d = dot(a, b), cos_min = std::cos(min_turn);
     if (d > 0 && d * d >= cos_min * cos_min * dot(a, a) * dot(b, b)) return false;
-    const auto here = walk.turn(i);
-    if (!here || here->angle < min_turn) return false;
+    const auto here = walk.turn_between(*before, i, *after);
+    if (here.angle < min_turn) return false;
     // The turns the curvature on either side predicts here.
-    const double arms = here->in_length + here->out_length;
+    const double arms = here.in_length + here.out_length;
     double predicted = 0;
-    if (const auto side = walk.turn(here->before))
+    if (const auto side = walk.turn(here.before))
         predicted = std::max(predicted, side->angle * arms / (side->in_length + side->out_length));
-    if (const auto side = walk.turn(here->after))
+    if (const auto side = walk.turn(here.after))
         predicted = std::max(predicted, side->angle * arms / (side->in_length + side->out_length));
-    return here->angle >= concentration * predicted;
+    return here.angle >= concentration * predicted;
 }
 
 // Of a cluster's corner points (in order along the contour), the one nearest
