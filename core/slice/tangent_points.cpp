@@ -115,10 +115,6 @@ MonotoneDirection height_monotone_direction(const BezierPatch& piece) {
     return MonotoneDirection::none;
 }
 
-bool height_strictly_monotone(const BezierPatch& piece) {
-    return height_monotone_direction(piece) != MonotoneDirection::none;
-}
-
 void tangent_points(const BezierPatch& piece, double z_plane, const std::vector<double>& heights,
                     int ns, int nt, double tolerance, const std::vector<int>& near,
                     MonotoneDirection monotone, std::vector<Vec2>& out) {

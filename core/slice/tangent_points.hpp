@@ -9,7 +9,7 @@
 // (golden-section search along the line, then alternately across, for a
 // point touch between lines); those that reach the plane within
 // on_plane_epsilon_mm are returned as local (s, t) of the piece. A piece
-// whose height is strictly monotone along s or t (height_strictly_monotone)
+// whose height is strictly monotone along s or t (height_monotone_direction)
 // is not searched: it has no horizontal tangent plane, so no touch. Only grid
 // points within τ of the plane are looked at (a touch has one within a grid
 // spacing, under τ/2). A piece whose grid already has a point on the plane
@@ -43,8 +43,6 @@ namespace lamina {
 // piece on a plane is a transversal crossing of the row curve through it
 // (root-found as an edge crossing), and the rows' grid heights are strictly
 // monotone (the margin is far above the rounding of z / w).
-bool height_strictly_monotone(const BezierPatch& piece);
-
 // Which way that proof holds: along_s when z is strictly monotone along s
 // (every iso-t column s ↦ S(s, t) meets any plane at most once, transversally),
 // along_t likewise, none when neither holds (along_s is tried first).
