@@ -1,5 +1,5 @@
-// Sparse cell grid: open addressing with linear probing over cell indices
-// (Fibonacci hashing of the packed index).
+// Sparse cell grid: blocks of 4 × 4 cells found by open addressing with
+// linear probing over block indices (Fibonacci hashing of the packed index).
 #include "core/slice/cell_grid.hpp"
 
 #include <algorithm>
@@ -23,7 +23,8 @@ void CellGrid::reset(double cell_size, Vec2 origin) {
     inverse_cell_size_ = 1.0 / cell_size;
     origin_ = origin;
     cells_.clear();
-    last_cell_ = -1;
+    blocks_.clear();
+    last_block_ = -1;
     if (slots_.empty()) slots_.assign(initial_slots, Slot{});
     else std::fill(slots_.begin(), slots_.end(), Slot{});
     mask_ = slots_.size() - 1;
@@ -47,44 +48,54 @@ void CellGrid::grow() {
     slots_.assign(slots_.size() * 2, Slot{});
     mask_ = slots_.size() - 1;
     shift_ = 64 - log2_of(slots_.size());
-    for (std::size_t i = 0; i < cells_.size(); ++i) {
-        const std::uint64_t k = key(cells_[i].ix, cells_[i].iy);
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+        // Any cell of the block names it.
+        const Cell* member = nullptr;
+        for (int index : blocks_[b].cell)
+            if (index >= 0) member = &cells_[static_cast<std::size_t>(index)];
+        const std::uint64_t k = block_key(member->ix, member->iy);
         std::size_t slot = first_slot(k);
-        while (slots_[slot].index >= 0) slot = (slot + 1) & mask_;
-        slots_[slot] = {k, static_cast<int>(i)};
+        while (slots_[slot].block >= 0) slot = (slot + 1) & mask_;
+        slots_[slot] = {k, static_cast<int>(b)};
     }
 }
 
-Cell& CellGrid::at(int ix, int iy) {
-    const std::uint64_t k = key(ix, iy);
+int CellGrid::make_block(std::uint64_t k) {
     std::size_t slot = first_slot(k);
     for (;; slot = (slot + 1) & mask_) {
         const Slot& entry = slots_[slot];
-        if (entry.index < 0) break;
-        if (entry.key == k) return cells_[static_cast<std::size_t>(entry.index)];
+        if (entry.block < 0) break;
+        if (entry.key == k) return entry.block;
     }
-    if ((cells_.size() + 1) * 2 > slots_.size()) {
+    if ((blocks_.size() + 1) * 2 > slots_.size()) {
         grow();
-        return at(ix, iy);
+        return make_block(k);
     }
-    slots_[slot] = {k, static_cast<int>(cells_.size())};
-    Cell cell;
+    slots_[slot] = {k, static_cast<int>(blocks_.size())};
+    Block& block = blocks_.emplace_back();
+    std::fill(std::begin(block.cell), std::end(block.cell), -1);
+    return static_cast<int>(blocks_.size()) - 1;
+}
+
+Cell& CellGrid::at(int ix, int iy) {
+    const std::uint64_t k = block_key(ix, iy);
+    if (k != last_key_ || last_block_ < 0) {
+        last_block_ = make_block(k);
+        last_key_ = k;
+    }
+    int& index = blocks_[static_cast<std::size_t>(last_block_)].cell[within_block(ix, iy)];
+    if (index >= 0) return cells_[static_cast<std::size_t>(index)];
+    index = static_cast<int>(cells_.size());
+    Cell& cell = cells_.emplace_back();
     cell.ix = ix;
     cell.iy = iy;
-    cells_.push_back(cell);
-    return cells_.back();
+    return cell;
 }
 
 void CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_index,
                           bool in_plane) {
     if (std::abs(height) > tolerance) return;
-    // Successive samples of a grid usually share a cell: skip the lookup then.
-    int ix = ix_of(p.x), iy = iy_of(p.y);
-    if (last_cell_ < 0 || cells_[static_cast<std::size_t>(last_cell_)].ix != ix ||
-        cells_[static_cast<std::size_t>(last_cell_)].iy != iy) {
-        last_cell_ = static_cast<int>(&at(ix, iy) - cells_.data());
-    }
-    Cell& cell = cells_[static_cast<std::size_t>(last_cell_)];
+    Cell& cell = at(ix_of(p.x), iy_of(p.y));
     if (height <= 0) cell.below = true;
     if (height >= 0) cell.above = true;
     if (height > 0) cell.off_above = true;

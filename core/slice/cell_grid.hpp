@@ -1,10 +1,15 @@
 // The layer's sparse grid of τ × τ cells (ALGORITHM.md step 5): only cells
-// that hold a sample (or that a later step names) are stored, in a hash
-// table keyed by the cell index — never a dense bed-sized array. Each cell
-// records which of its two voxels (τ below / τ above the plane) hold
-// samples, its named state, the sample nearest the plane and whether an
-// exact crossing lies in it. Cells live in a vector in insertion order, so
-// every pass costs the number of stored cells. Reused between layers.
+// that hold a sample (or that a later step names) are stored — never a
+// dense bed-sized array. Each cell records which of its two voxels (τ below
+// / τ above the plane) hold samples, its named state, the sample nearest
+// the plane and whether an exact crossing lies in it. Cells live in a vector
+// in insertion order, so every pass costs the number of stored cells.
+// They are found through blocks of 4 × 4 cells: a hash table keyed by the
+// block gives the block's 16 cell indices, one cache line side by side, so
+// the samples of one patch, which fall in few neighbouring cells, look up
+// the table about once per block instead of once per cell (a table keyed
+// by the cell scattered neighbouring cells over memory: each lookup missed
+// the cache). Reused between layers.
 #pragma once
 
 #include <cstddef>
@@ -44,8 +49,8 @@ struct Cell {
     bool gap_filled = false; // became strong by gap filling
     CellState state = CellState::empty;
     int best_sample = -1;    // the sample with the smallest |height|
-    double best_height = 0;
     int component = -1;      // set by separation
+    double best_height = 0;
 };
 
 class CellGrid {
@@ -76,39 +81,61 @@ public:
     void classify_voxels();
 
 private:
-    static std::uint64_t key(int ix, int iy) {
-        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
-               static_cast<std::uint32_t>(iy);
+    // A block holds cells [4 bx, 4 bx + 4) × [4 by, 4 by + 4).
+    static constexpr int block_bits = 2;
+    static constexpr int block_cells = 1 << (2 * block_bits);
+    static std::uint64_t block_key(int ix, int iy) {
+        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix >> block_bits)) << 32) |
+               static_cast<std::uint32_t>(iy >> block_bits);
     }
-    void grow();
+    // The cell's place among its block's 16.
+    static int within_block(int ix, int iy) {
+        constexpr int mask = (1 << block_bits) - 1;
+        return (ix & mask) | ((iy & mask) << block_bits);
+    }
     // Fibonacci hashing: the key times 2⁶⁴/φ, its top bits.
     std::size_t first_slot(std::uint64_t k) const {
         return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> shift_);
     }
+    // The block's first entry in block_cells_, or −1 if it has none.
+    int find_block(std::uint64_t k) const;
+    int make_block(std::uint64_t k);  // find_block, creating the block if absent
+    void grow();
 
     double cell_size_ = 1;
     double inverse_cell_size_ = 1;
     Vec2 origin_;
     std::vector<Cell> cells_;
-    // The table: a slot holds a key and its index into cells_ (−1: empty)
-    // side by side, so a probe reads one cache line.
+    // Per block, its 16 cells' indices into cells_ (−1: absent), 64-byte aligned.
+    struct alignas(64) Block {
+        int cell[block_cells];
+    };
+    std::vector<Block> blocks_;
+    // The table: a slot holds a block's key and its index into blocks_ (−1: empty).
     struct Slot {
         std::uint64_t key = 0;
-        int index = -1;
+        int block = -1;
     };
     std::vector<Slot> slots_;
     int shift_ = 0;  // 64 − log2(slots): the hash's top bits pick the slot
     std::size_t mask_ = 0;
-    int last_cell_ = -1;  // the cell add_sample() touched last
+    // The block at() looked up last (most lookups stay in it).
+    std::uint64_t last_key_ = 0;
+    int last_block_ = -1;
 };
 
-inline int CellGrid::index_of(int ix, int iy) const {
-    const std::uint64_t k = key(ix, iy);
+inline int CellGrid::find_block(std::uint64_t k) const {
     for (std::size_t slot = first_slot(k);; slot = (slot + 1) & mask_) {
         const Slot& entry = slots_[slot];
-        if (entry.index < 0) return -1;
-        if (entry.key == k) return entry.index;
+        if (entry.block < 0) return -1;
+        if (entry.key == k) return entry.block;
     }
+}
+
+inline int CellGrid::index_of(int ix, int iy) const {
+    const std::uint64_t k = block_key(ix, iy);
+    const int block = k == last_key_ && last_block_ >= 0 ? last_block_ : find_block(k);
+    return block < 0 ? -1 : blocks_[static_cast<std::size_t>(block)].cell[within_block(ix, iy)];
 }
 
 }  // namespace lamina

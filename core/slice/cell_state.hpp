@@ -8,7 +8,7 @@
 
 namespace lamina {
 
-enum class CellState {
+enum class CellState : unsigned char {
     empty,              // both voxels empty
     weak_below,         // only the voxel below the plane holds samples
     weak_above,         // only the voxel above the plane holds samples

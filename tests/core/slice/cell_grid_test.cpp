@@ -58,5 +58,28 @@ TEST(CellGrid, SurvivesGrowingWellBeyondItsInitialCapacity) {
     EXPECT_EQ(grid.find(5, -5), nullptr);
 }
 
+TEST(CellGrid, EveryCellOfABlockAndOfItsNeighboursIsItsOwn) {
+    // Cells are found through blocks of 4 × 4: cells on either side of a
+    // block's edge, at negative indices too, must stay distinct, and a cell
+    // next to stored ones in the same block must stay absent.
+    CellGrid grid;
+    grid.reset(1);
+    for (int ix = -9; ix <= 9; ++ix)
+        for (int iy = -9; iy <= 9; ++iy)
+            if ((ix + iy) % 3 != 0) grid.at(ix, iy).best_sample = 100 * ix + iy;
+    for (int ix = -9; ix <= 9; ++ix)
+        for (int iy = -9; iy <= 9; ++iy) {
+            const Cell* cell = grid.find(ix, iy);
+            if ((ix + iy) % 3 == 0) {
+                EXPECT_EQ(cell, nullptr) << ix << ", " << iy;
+                continue;
+            }
+            ASSERT_NE(cell, nullptr) << ix << ", " << iy;
+            EXPECT_EQ(cell->ix, ix);
+            EXPECT_EQ(cell->iy, iy);
+            EXPECT_EQ(cell->best_sample, 100 * ix + iy);
+        }
+}
+
 }  // namespace
 }  // namespace lamina
