@@ -177,9 +177,12 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt, double z_plan
     }
     if (patch.degree_v != basis_t_degree_ || nt != basis_t_count_) {
         basis_t_.resize(static_cast<std::size_t>(nt * cols));
-        for (int j = 0; j < nt; ++j)
-            bernstein(patch.degree_v, static_cast<double>(j) / (nt - 1),
-                      &basis_t_[static_cast<std::size_t>(j * cols)]);
+        basis_t_lanes_.resize(static_cast<std::size_t>(nt * cols));
+        for (int j = 0; j < nt; ++j) {
+            double* basis = &basis_t_[static_cast<std::size_t>(j * cols)];
+            bernstein(patch.degree_v, static_cast<double>(j) / (nt - 1), basis);
+            for (int b = 0; b < cols; ++b) basis_t_lanes_[static_cast<std::size_t>(b * nt + j)] = basis[b];
+        }
         basis_t_degree_ = patch.degree_v;
         basis_t_count_ = nt;
     }
@@ -197,23 +200,68 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt, double z_plan
     else evaluate_heights<0, 0>(z_plane, reach);
 }
 
+namespace {
+
+// Which side of the band |z − z_plane| <= margin the control points
+// (z[k], w[k]) of a curve lie on: +1 when every z[k] / w[k] lies above it,
+// −1 when every one lies below, else 0 (also for a weight that is not
+// positive). Compared as z against the band's edge times w (w > 0), which
+// needs no division: the two tests differ only within rounding of the
+// edge, far inside the margin.
+int far_side(const double* z, const double* w, int count, double low_edge, double high_edge) {
+    bool above = true, below = true;
+    for (int k = 0; k < count; ++k) {
+        const bool positive = w[k] > 0;
+        above = above & positive & (z[k] > high_edge * w[k]);
+        below = below & positive & (z[k] < low_edge * w[k]);
+    }
+    return above ? 1 : below ? -1 : 0;
+}
+
+// The heights z − z_plane (0 within on_plane_epsilon_mm) and x, y of the
+// points j0 … j1 of one row, from its curve's coefficients `row` and the
+// t-basis by lanes (lanes[b * nt + j] = B_b(t_j)). The loop over j holds no
+// branch and reads every array in order, so the compiler evaluates two
+// points at once (SSE2 on x86-64, NEON on the Pi); the sums are the same,
+// term for term, as one point's (Σ_b row[b] B_b(t_j), then z / w, and
+// x / w, y / w). x and y are computed for every point of the span, though
+// only those within reach are read: cheaper than a branch per point.
+template <int kCols>
+void row_points(const Vec4* row, int count_cols, const double* lanes, int nt, int j0, int j1,
+                double z_plane, double* heights, Vec2* xy) {
+    const int cols = kCols > 0 ? kCols : count_cols;
+    double rx[kMaxDegree + 1], ry[kMaxDegree + 1], rz[kMaxDegree + 1], rw[kMaxDegree + 1];
+    for (int b = 0; b < cols; ++b) {
+        rx[b] = row[b].x;
+        ry[b] = row[b].y;
+        rz[b] = row[b].z;
+        rw[b] = row[b].w;
+    }
+    for (int j = j0; j <= j1; ++j) {
+        const double first = lanes[j];
+        double x = rx[0] * first, y = ry[0] * first, z = rz[0] * first, w = rw[0] * first;
+        for (int b = 1; b < cols; ++b) {
+            const double basis = lanes[b * nt + j];
+            x = x + rx[b] * basis;
+            y = y + ry[b] * basis;
+            z = z + rz[b] * basis;
+            w = w + rw[b] * basis;
+        }
+        const double height = z / w - z_plane;
+        heights[j] = std::abs(height) <= on_plane_epsilon_mm ? 0.0 : height;
+        xy[j] = Vec2{x / w, y / w};
+    }
+}
+
+}  // namespace
+
 template <int kRows, int kCols>
 void PatchGrid::evaluate_heights(double z_plane, double reach) {
     const int rows = kRows > 0 ? kRows : rows_, cols = kCols > 0 ? kCols : cols_;
     const int ns = ns_, nt = nt_;
     const Vec4* net = patch_->control_points.data();
     const double margin = reach + 1e-9;  // far above rounding: a conservative test
-    // +1 (−1) if every control height z[k] / w[k] lies above (below) the band.
-    auto far_side = [&](const double* z, const double* w, int count) {
-        double low = std::numeric_limits<double>::infinity(), high = -low;
-        for (int k = 0; k < count; ++k) {
-            if (!(w[k] > 0)) return 0;
-            const double height = z[k] / w[k];
-            low = std::min(low, height);
-            high = std::max(high, height);
-        }
-        return low > z_plane + margin ? 1 : high < z_plane - margin ? -1 : 0;
-    };
+    const double low_edge = z_plane - margin, high_edge = z_plane + margin;
     double z[kMaxDegree + 1], w[kMaxDegree + 1];
     for (int i = 0; i < ns; ++i) {
         const double* bs = &basis_s_[static_cast<std::size_t>(i * rows)];
@@ -225,7 +273,8 @@ void PatchGrid::evaluate_heights(double z_plane, double reach) {
             z[b] = sum.z;
             w[b] = sum.w;
         }
-        row_side_[static_cast<std::size_t>(i)] = static_cast<signed char>(far_side(z, w, cols));
+        row_side_[static_cast<std::size_t>(i)] =
+            static_cast<signed char>(far_side(z, w, cols, low_edge, high_edge));
     }
     // The columns' control heights (z and w of s ↦ S(s, t_j)).
     for (int j = 0; j < nt; ++j) {
@@ -239,35 +288,40 @@ void PatchGrid::evaluate_heights(double z_plane, double reach) {
             z[a] = za;
             w[a] = wa;
         }
-        col_side_[static_cast<std::size_t>(j)] = static_cast<signed char>(far_side(z, w, rows));
+        col_side_[static_cast<std::size_t>(j)] =
+            static_cast<signed char>(far_side(z, w, rows, low_edge, high_edge));
     }
     mark_needed(row_side_, first_row_, last_row_);
     mark_needed(col_side_, first_col_, last_col_);
-    // Every point's height; x and y only for those within reach, which may
-    // become samples (most points are farther from the plane).
+    // A needed row's far columns hold ±far_mm on their side (far_row_), the
+    // needed ones their heights (row_points, over first_col … last_col; a
+    // far column between needed ones, rare, gets its far value after).
+    far_row_.resize(static_cast<std::size_t>(nt));
+    bool gaps = false;
+    for (int j = 0; j < nt; ++j) {
+        const int side = col_side_[static_cast<std::size_t>(j)];
+        far_row_[static_cast<std::size_t>(j)] = side * far_mm;
+        gaps = gaps || (side != 0 && j > first_col_ && j < last_col_);
+    }
+    const double* lanes = basis_t_lanes_.data();
     for (int i = 0; i < ns; ++i) {
         double* out = &heights_[static_cast<std::size_t>(i * nt)];
-        Vec2* xy = &xy_[static_cast<std::size_t>(i * nt)];
         const int row_side = row_side_[static_cast<std::size_t>(i)];
         if (row_side != 0) {
             std::fill(out, out + nt, row_side * far_mm);
             continue;
         }
-        const Vec4* row = &partial_[static_cast<std::size_t>(i * cols)];
-        for (int j = 0; j < nt; ++j) {
-            const int col_side = col_side_[static_cast<std::size_t>(j)];
-            if (col_side != 0) {
-                out[j] = col_side * far_mm;
-                continue;
-            }
-            const double* bt = &basis_t_[static_cast<std::size_t>(j * cols)];
-            Vec4 sum{0, 0, 0, 0};
-            for (int b = 0; b < cols; ++b) sum = sum + row[b] * bt[b];
-            const double height = sum.z / sum.w - z_plane, distance = std::abs(height);
-            out[j] = distance <= on_plane_epsilon_mm ? 0.0 : height;
-            // x and y where the point may become a sample (at()).
-            if (distance <= reach) xy[j] = Vec2{sum.x / sum.w, sum.y / sum.w};
+        if (first_col_ > last_col_) {
+            std::copy(far_row_.begin(), far_row_.end(), out);
+            continue;
         }
+        std::copy(far_row_.begin(), far_row_.begin() + first_col_, out);
+        std::copy(far_row_.begin() + last_col_ + 1, far_row_.end(), out + last_col_ + 1);
+        row_points<kCols>(&partial_[static_cast<std::size_t>(i * cols)], cols, lanes, nt,
+                          first_col_, last_col_, z_plane, out, &xy_[static_cast<std::size_t>(i * nt)]);
+        if (gaps)
+            for (int j = first_col_ + 1; j < last_col_; ++j)
+                if (col_side_[static_cast<std::size_t>(j)] != 0) out[j] = far_row_[static_cast<std::size_t>(j)];
     }
 }
 

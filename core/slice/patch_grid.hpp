@@ -1,8 +1,9 @@
 // Fast evaluation of one rational Bezier patch on a regular (s, t) grid, the
 // inner loop of sampling (ALGORITHM.md step 4): Bernstein values are tabled
 // once per grid and the homogeneous net is contracted first along s, then
-// along t (x and y kept only for the points within reach of the plane,
-// which may become samples). The contractions are the grid's iso-curves (row i: the curve
+// along t, a row's points in one branch-free loop that the compiler
+// vectorises (x and y are kept for the needed points, which include every
+// one within reach of the plane, that may become a sample). The contractions are the grid's iso-curves (row i: the curve
 // t ↦ S(s_i, t); column j: s ↦ S(s, t_j)), kept so that a crossing on a grid
 // edge is root-found on one curve instead of the whole net. Only the heights
 // of points that may lie near the slicing plane are computed: a row (column)
@@ -67,6 +68,7 @@ private:
     std::vector<double> basis_s_, basis_t_;
     int basis_s_degree_ = -1, basis_s_count_ = 0;  // what basis_s_ holds
     int basis_t_degree_ = -1, basis_t_count_ = 0;
+    std::vector<double> basis_t_lanes_;  // basis_t_ by function: [b * nt + j] = B_b(t_j)
     std::vector<Vec4> partial_;  // [i * cols + b]: contracted along s (row curves)
     std::vector<double> heights_;  // z − z_plane of every point, [i * nt + j]
     std::vector<Vec2> xy_;         // x, y of the points within reach (others unset)
@@ -75,6 +77,7 @@ private:
     std::vector<char> has_column_;
     // Per row / column: 0 needed, +1 or −1 wholly far above or below.
     std::vector<signed char> row_side_, col_side_;
+    std::vector<double> far_row_;  // ±far_mm on each column's side (0 for a needed one), [j]
     int first_row_ = 0, last_row_ = -1, first_col_ = 0, last_col_ = -1;
 };
 
