@@ -225,10 +225,12 @@ int far_side(const double* z, const double* w, int count, double low_edge, doubl
 // points at once (SSE2 on x86-64, NEON on the Pi); the sums are the same,
 // term for term, as one point's (Σ_b row[b] B_b(t_j), then z / w, and
 // x / w, y / w). x and y are computed for every point of the span, though
-// only those within reach are read: cheaper than a branch per point.
+// only those within reach are read: cheaper than a branch per point. The
+// arrays never overlap (__restrict, which GCC, Clang and MSVC all take):
+// without it the compiler tests for overlap on every row before its loop.
 template <int kCols>
-void row_points(const Vec4* row, int count_cols, const double* lanes, int nt, int j0, int j1,
-                double z_plane, double* heights, Vec2* xy) {
+void row_points(const Vec4* row, int count_cols, const double* __restrict lanes, int nt, int j0,
+                int j1, double z_plane, double* __restrict heights, Vec2* __restrict xy) {
     const int cols = kCols > 0 ? kCols : count_cols;
     double rx[kMaxDegree + 1], ry[kMaxDegree + 1], rz[kMaxDegree + 1], rw[kMaxDegree + 1];
     for (int b = 0; b < cols; ++b) {
