@@ -16,8 +16,23 @@
 namespace lamina {
 namespace {
 
-// A piece is sampled directly once its grid has at most this many points a side.
+// When a piece is sampled whole and when it is halved first. Each piece
+// costs a fixed amount of work besides its points (its net's bounds, its grid
+// resolution, the grid's row and column curves, its crossings' set-up):
+// fewer, larger pieces are cheaper where the surface rises through the
+// plane's band. Where it lies nearly parallel to the plane, halving pays:
+// the parts wholly on one side of the plane are then sampled at their
+// borders only. A piece is steep when its control net rises more than
+// steep_rise_factor · τ; a steep piece is sampled whole up to
+// max_steep_piece_grid points a side, but halved across its rise while its
+// grid has more than max_piece_grid points along the rise (one half may then
+// lie beyond the band and be dropped); any other piece is halved while its
+// grid has more than max_piece_grid points a side. (Measured on the example
+// models, issue 3: a steep limit of 26 instead of 96 costs the torus 13% a
+// layer; a flat limit of 96 instead of 26 doubles its flattest layers.)
 constexpr int max_piece_grid = 26;
+constexpr int max_steep_piece_grid = 96;
+constexpr double steep_rise_factor = 3;
 constexpr int max_split_depth = 48;
 // In a piece whose height is monotone along its lines, crossings are root-
 // found on every this many-th line (coarse_crossings): 4 × 0.48 τ < 2 τ.
@@ -136,6 +151,18 @@ void resolution_of(const ProjectedNet& net, const BezierPatch& patch, double spa
     nt = count(speed_t);
 }
 
+// The largest change of control height between neighbouring rows of the
+// net (along_s) or between neighbouring columns: the piece rises through
+// the plane mostly along the parameter with the larger.
+double largest_rise(const ProjectedNet& net, bool along_s) {
+    auto z = [&](int i, int j) { return net.xyz[3 * (i * net.cols + j) + 2]; };
+    const int di = along_s ? 1 : 0, dj = along_s ? 0 : 1;
+    double rise = 0;
+    for (int i = 0; i + di < net.rows; ++i)
+        for (int j = 0; j + dj < net.cols; ++j) rise = std::max(rise, std::abs(z(i + di, j + dj) - z(i, j)));
+    return rise;
+}
+
 }  // namespace
 
 void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt) {
@@ -201,9 +228,14 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
         }
         int ns = 0, nt = 0;
         resolution_of(net, piece, sample_spacing_factor * tau_, ns, nt);
-        if (std::max(ns, nt) > max_piece_grid && level < max_split_depth) {
+        // When and along which parameter to halve (max_piece_grid above).
+        const bool steep = net.z_max - net.z_min > steep_rise_factor * tau_;
+        const bool rises_along_s = steep && largest_rise(net, true) >= largest_rise(net, false);
+        const bool across_rise = steep && (rises_along_s ? ns : nt) > max_piece_grid;
+        const bool too_fine = std::max(ns, nt) > (steep ? max_steep_piece_grid : max_piece_grid);
+        if ((across_rise || too_fine) && level < max_split_depth) {
             if (pool_.size() < top + 2) pool_.resize(top + 2);
-            halve_into(piece, ns >= nt, pool_[top], pool_[top + 1]);
+            halve_into(piece, across_rise ? rises_along_s : ns >= nt, pool_[top], pool_[top + 1]);
             top += 2;
             depth_.push_back(level + 1);
             depth_.push_back(level + 1);
