@@ -151,6 +151,7 @@ const std::vector<const TinyPatch*>& PatchIndex::Sweep::advance_to(double z) {
     const auto higher_min = [](const PatchPiece& a, const PatchPiece& b) {
         return a.bounds.min.z > b.bounds.min.z;
     };
+    const std::size_t kept = live_.size();  // sorted by lower_first
     while (!pending_.empty() && pending_.front().bounds.min.z <= above) {
         std::pop_heap(pending_.begin(), pending_.end(), higher_min);
         PatchPiece piece = std::move(pending_.back());
@@ -164,9 +165,16 @@ const std::vector<const TinyPatch*>& PatchIndex::Sweep::advance_to(double z) {
         push_pending(std::move(halves.first));
         push_pending(std::move(halves.second));
     }
+    // The new tiny patches sorted among themselves, then merged with the
+    // kept ones: live_ stays in lower_first order without sorting it whole.
+    const auto by_lower_first = [](const std::unique_ptr<TinyPatch>& a, const std::unique_ptr<TinyPatch>& b) {
+        return lower_first(a.get(), b.get());
+    };
+    const auto first_new = live_.begin() + static_cast<std::ptrdiff_t>(kept);
+    std::sort(first_new, live_.end(), by_lower_first);
+    std::inplace_merge(live_.begin(), first_new, live_.end(), by_lower_first);
     active_.clear();
     for (const auto& patch : live_) active_.push_back(patch.get());
-    std::sort(active_.begin(), active_.end(), lower_first);
     return active_;
 }
 

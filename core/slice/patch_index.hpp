@@ -71,7 +71,7 @@ public:
 
         const PatchIndex* index_;
         std::vector<PatchPiece> pending_;              // a min-heap on bounds.min.z
-        std::vector<std::unique_ptr<TinyPatch>> live_;  // made, not yet left behind
+        std::vector<std::unique_ptr<TinyPatch>> live_;  // made, not yet left behind; lower_first order
         std::vector<const TinyPatch*> active_;
         std::size_t next_root_ = 0;  // first root (by min z) not yet pending
         double last_z_ = 0;
