@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/nurbs/knot_vector.hpp"
 #include "core/nurbs/patch_bounds.hpp"
-#include "core/nurbs/subdivision.hpp"
+#include "core/slice/patch_halving.hpp"
 
 namespace lamina {
 namespace {
@@ -14,38 +15,54 @@ namespace {
 // degenerate or wildly curved net); 2^40 pieces are never reached in practice.
 constexpr int max_subdivision_depth = 40;
 
+// The control points projected once (the rules below read each several
+// times), in plain doubles: an array of Vec3 would be zero-filled, all
+// 26 × 26 of it, on every call.
+struct ProjectedPoints {
+    double xyz[3 * (kMaxDegree + 1) * (kMaxDegree + 1)];
+    int cols = 0;
+    explicit ProjectedPoints(const BezierPatch& patch) : cols(patch.cols()) {
+        for (int i = 0; i < patch.rows(); ++i)
+            for (int j = 0; j < cols; ++j) {
+                const Vec3 p = patch.cp(i, j).project();
+                double* out = &xyz[3 * (i * cols + j)];
+                out[0] = p.x;
+                out[1] = p.y;
+                out[2] = p.z;
+            }
+    }
+    Vec3 operator()(int i, int j) const {
+        const double* p = &xyz[3 * (i * cols + j)];
+        return {p[0], p[1], p[2]};
+    }
+};
+
 // Length of the control polygon along s (rows: i varies) and along t, the
 // largest over all rows/columns: which direction to split.
-void control_extents(const BezierPatch& patch, double& along_s, double& along_t) {
+void control_extents(const BezierPatch& patch, const ProjectedPoints& p, double& along_s, double& along_t) {
     along_s = 0;
     along_t = 0;
     for (int j = 0; j < patch.cols(); ++j) {
         double length = 0;
-        for (int i = 0; i + 1 < patch.rows(); ++i)
-            length += distance(patch.cp(i + 1, j).project(), patch.cp(i, j).project());
+        for (int i = 0; i + 1 < patch.rows(); ++i) length += distance(p(i + 1, j), p(i, j));
         along_s = std::max(along_s, length);
     }
     for (int i = 0; i < patch.rows(); ++i) {
         double length = 0;
-        for (int j = 0; j + 1 < patch.cols(); ++j)
-            length += distance(patch.cp(i, j + 1).project(), patch.cp(i, j).project());
+        for (int j = 0; j + 1 < patch.cols(); ++j) length += distance(p(i, j + 1), p(i, j));
         along_t = std::max(along_t, length);
     }
 }
 
 // How much z changes along s and along t over the net: the direction that
 // reduces the z-extent fastest when split.
-void z_variation(const BezierPatch& patch, double& along_s, double& along_t) {
+void z_variation(const BezierPatch& patch, const ProjectedPoints& p, double& along_s, double& along_t) {
     along_s = 0;
     along_t = 0;
     for (int i = 0; i + 1 < patch.rows(); ++i)
-        for (int j = 0; j < patch.cols(); ++j)
-            along_s = std::max(along_s, std::abs(patch.cp(i + 1, j).project().z -
-                                                 patch.cp(i, j).project().z));
+        for (int j = 0; j < patch.cols(); ++j) along_s = std::max(along_s, std::abs(p(i + 1, j).z - p(i, j).z));
     for (int i = 0; i < patch.rows(); ++i)
-        for (int j = 0; j + 1 < patch.cols(); ++j)
-            along_t = std::max(along_t, std::abs(patch.cp(i, j + 1).project().z -
-                                                 patch.cp(i, j).project().z));
+        for (int j = 0; j + 1 < patch.cols(); ++j) along_t = std::max(along_t, std::abs(p(i, j + 1).z - p(i, j).z));
 }
 
 bool low_enough(const PatchPiece& piece, const SliceSettings& settings) {
@@ -66,19 +83,18 @@ bool is_tiny(const PatchPiece& piece, const SliceSettings& settings) {
 }
 
 std::pair<PatchPiece, PatchPiece> halve(const PatchPiece& piece, const SliceSettings& settings) {
-    bool split_along_s;
-    if (!low_enough(piece, settings)) {
-        double zs = 0, zt = 0;
-        z_variation(piece.patch, zs, zt);
-        split_along_s = zs >= zt;
-    } else {
-        double ls = 0, lt = 0;
-        control_extents(piece.patch, ls, lt);
-        split_along_s = ls >= lt;
-    }
-    auto halves = split_along_s ? split_u(piece.patch) : split_v(piece.patch);
-    return {make_piece(std::move(halves.first), piece.body, piece.face, piece.depth + 1),
-            make_piece(std::move(halves.second), piece.body, piece.face, piece.depth + 1)};
+    const ProjectedPoints points(piece.patch);
+    double along_s = 0, along_t = 0;
+    if (!low_enough(piece, settings)) z_variation(piece.patch, points, along_s, along_t);
+    else control_extents(piece.patch, points, along_s, along_t);
+    // halve_into: de Casteljau at ½, the same sums as split_u / split_v at
+    // 0.5 (so the same tiny patches), without their copies and scratch.
+    std::pair<PatchPiece, PatchPiece> halves{PatchPiece{{}, {}, piece.body, piece.face, piece.depth + 1},
+                                             PatchPiece{{}, {}, piece.body, piece.face, piece.depth + 1}};
+    halve_into(piece.patch, along_s >= along_t, halves.first.patch, halves.second.patch);
+    halves.first.bounds = control_bounds(halves.first.patch);
+    halves.second.bounds = control_bounds(halves.second.patch);
+    return halves;
 }
 
 }  // namespace lamina
