@@ -15,6 +15,8 @@
 #include <array>
 #include <limits>
 
+#include "core/nurbs/knot_vector.hpp"
+
 namespace lamina {
 
 Box3 control_bounds(const BezierPatch& patch) {
@@ -38,10 +40,15 @@ double flatness_up_to(const BezierPatch& patch, double stop_above) {
     double min_weight = std::numeric_limits<double>::infinity();
     for (const Vec4& cp : patch.control_points) min_weight = std::min(min_weight, cp.w);
 
-    // C(p, i) / C(p + 1, k) for i = k − i': (p + 1 − k)/(p + 1) if i' = 0, k/(p + 1) if i' = 1.
-    auto factor = [](int degree, int k, int shift) {
-        return shift == 0 ? double(degree + 1 - k) / (degree + 1) : double(k) / (degree + 1);
+    // C(p, i) / C(p + 1, k) for i = k − i': (p + 1 − k)/(p + 1) if i' = 0, k/(p + 1) if i' = 1;
+    // tabled once per call (each is used by up to four coefficients).
+    std::array<std::array<double, 2>, kMaxDegree + 2> factor_u, factor_v;
+    auto table = [](int degree, std::array<std::array<double, 2>, kMaxDegree + 2>& out) {
+        for (int k = 0; k <= degree + 1; ++k)
+            out[static_cast<std::size_t>(k)] = {double(degree + 1 - k) / (degree + 1), double(k) / (degree + 1)};
     };
+    table(p, factor_u);
+    table(q, factor_v);
     auto coefficient = [&](int k, int l) {
         Vec3 c;
         for (int di = 0; di <= 1; ++di) {
@@ -53,7 +60,8 @@ double flatness_up_to(const BezierPatch& patch, double stop_above) {
                 const Vec3 offset =
                     Vec3{a.x, a.y, a.z} -
                     corner[static_cast<std::size_t>(di)][static_cast<std::size_t>(dj)] * a.w;
-                c = c + offset * (factor(p, k, di) * factor(q, l, dj));
+                c = c + offset * (factor_u[static_cast<std::size_t>(k)][static_cast<std::size_t>(di)] *
+                                  factor_v[static_cast<std::size_t>(l)][static_cast<std::size_t>(dj)]);
             }
         }
         return norm(c) / min_weight;
