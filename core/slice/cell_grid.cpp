@@ -1,4 +1,4 @@
-// Sparse cell grid: blocks of 4 × 4 cells found by open addressing with
+// Sparse cell grid: blocks of 8 × 8 cells found by open addressing with
 // linear probing over block indices (Fibonacci hashing of the packed index).
 #include "core/slice/cell_grid.hpp"
 

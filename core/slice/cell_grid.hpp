@@ -4,8 +4,8 @@
 // / τ above the plane) hold samples, its named state, the sample nearest
 // the plane and whether an exact crossing lies in it. Cells live in a vector
 // in insertion order, so every pass costs the number of stored cells.
-// They are found through blocks of 4 × 4 cells: a hash table keyed by the
-// block gives the block's 16 cell indices, one cache line side by side, so
+// They are found through blocks of 8 × 8 cells: a hash table keyed by the
+// block gives the block's 64 cell indices side by side, so
 // the samples of one patch, which fall in few neighbouring cells, look up
 // the table about once per block instead of once per cell (a table keyed
 // by the cell scattered neighbouring cells over memory: each lookup missed
@@ -81,8 +81,9 @@ public:
     void classify_voxels();
 
 private:
-    // A block holds cells [4 bx, 4 bx + 4) × [4 by, 4 by + 4).
-    static constexpr int block_bits = 2;
+    // A block holds cells [8 bx, 8 bx + 8) × [8 by, 8 by + 8) (8 × 8 measured
+    // 1.5% faster a torus layer than 4 × 4, 16 × 16 no faster again).
+    static constexpr int block_bits = 3;
     static constexpr int block_cells = 1 << (2 * block_bits);
     static std::uint64_t block_key(int ix, int iy) {
         return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix >> block_bits)) << 32) |
@@ -106,7 +107,7 @@ private:
     double inverse_cell_size_ = 1;
     Vec2 origin_;
     std::vector<Cell> cells_;
-    // Per block, its 16 cells' indices into cells_ (−1: absent), 64-byte aligned.
+    // Per block, its cells' indices into cells_ (−1: absent), cache-line aligned.
     struct alignas(64) Block {
         int cell[block_cells];
     };

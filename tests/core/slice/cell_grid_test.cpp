@@ -59,7 +59,7 @@ TEST(CellGrid, SurvivesGrowingWellBeyondItsInitialCapacity) {
 }
 
 TEST(CellGrid, EveryCellOfABlockAndOfItsNeighboursIsItsOwn) {
-    // Cells are found through blocks of 4 × 4: cells on either side of a
+    // Cells are found through blocks of 8 × 8: cells on either side of a
     // block's edge, at negative indices too, must stay distinct, and a cell
     // next to stored ones in the same block must stay absent.
     CellGrid grid;
