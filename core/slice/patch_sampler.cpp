@@ -10,6 +10,7 @@
 #include "core/slice/cell_grid.hpp"
 #include "core/slice/patch_halving.hpp"
 #include "core/slice/planar_outline.hpp"
+#include "core/slice/projected_net.hpp"
 #include "core/slice/tangent_points.hpp"
 #include "core/slice/trim_region.hpp"
 
@@ -44,20 +45,17 @@ double snap(double height) { return std::abs(height) <= on_plane_epsilon_mm ? 0.
 
 namespace {
 
-// A patch's control points projected once, into plain doubles (an array of
-// Vec3 would be zero-filled, all 26 x 26 of it, on every piece), with the
-// weights' and heights' ranges: what the piece's bounds and its grid
-// resolution are read from.
-struct ProjectedNet {
-    double xyz[3 * (kMaxDegree + 1) * (kMaxDegree + 1)];
-    int rows = 0, cols = 0, degree_u = 0, degree_v = 0;
+// A patch's projected control points (projected_net.hpp) with the weights'
+// and heights' ranges: what the piece's bounds and its grid resolution are
+// read from.
+struct PieceNet : ProjectedNet {
+    int degree_u = 0, degree_v = 0;
     double w_min = 0, w_max = 0, z_min = 0, z_max = 0;
     double half_diagonal = 0;  // of the control points' box
 };
 
-void project_net(const BezierPatch& patch, ProjectedNet& net) {
-    net.rows = patch.rows();
-    net.cols = patch.cols();
+void project_net(const BezierPatch& patch, PieceNet& net) {
+    project_points(patch, net);
     net.degree_u = patch.degree_u;
     net.degree_v = patch.degree_v;
     net.w_min = std::numeric_limits<double>::infinity();
@@ -67,14 +65,9 @@ void project_net(const BezierPatch& patch, ProjectedNet& net) {
     double x_min = net.z_min, x_max = net.z_max, y_min = net.z_min, y_max = net.z_max;
     for (int i = 0; i < net.rows; ++i)
         for (int j = 0; j < net.cols; ++j) {
-            const Vec4& h = patch.cp(i, j);
-            net.w_min = std::min(net.w_min, h.w);
-            net.w_max = std::max(net.w_max, h.w);
-            const Vec3 p = h.project();
-            double* out = &net.xyz[3 * (i * net.cols + j)];
-            out[0] = p.x;
-            out[1] = p.y;
-            out[2] = p.z;
+            net.w_min = std::min(net.w_min, patch.cp(i, j).w);
+            net.w_max = std::max(net.w_max, patch.cp(i, j).w);
+            const Vec3 p = net.at(i, j);
             net.z_min = std::min(net.z_min, p.z);
             net.z_max = std::max(net.z_max, p.z);
             x_min = std::min(x_min, p.x);
@@ -100,14 +93,11 @@ void project_net(const BezierPatch& patch, ProjectedNet& net) {
 // surfaces, up to rounding). Likewise along t. Neighbouring grid points, 1/(n − 1) apart in
 // the parameter with n − 1 = ⌈bound / spacing⌉, are then at most `spacing`
 // apart along the surface, hence in space.
-void resolution_of(const ProjectedNet& net, const BezierPatch& patch, double spacing, int& ns,
+void resolution_of(const PieceNet& net, const BezierPatch& patch, double spacing, int& ns,
                    int& nt) {
     const double ratio = (net.w_max / net.w_min) * (net.w_max / net.w_min);
     const int rows = net.rows, cols = net.cols;
-    auto at = [&](int i, int j) {
-        const double* p = &net.xyz[3 * (i * cols + j)];
-        return Vec3{p[0], p[1], p[2]};
-    };
+    auto at = [&](int i, int j) { return net.at(i, j); };
     // (κ − 1) r for the line (row a, or column b) and its successor, with r
     // the half diagonal of the whole net's box (at least each row's own).
     auto blend_term = [&](bool along_s, int line) {
@@ -151,22 +141,10 @@ void resolution_of(const ProjectedNet& net, const BezierPatch& patch, double spa
     nt = count(speed_t);
 }
 
-// The largest change of control height between neighbouring rows of the
-// net (along_s) or between neighbouring columns: the piece rises through
-// the plane mostly along the parameter with the larger.
-double largest_rise(const ProjectedNet& net, bool along_s) {
-    auto z = [&](int i, int j) { return net.xyz[3 * (i * net.cols + j) + 2]; };
-    const int di = along_s ? 1 : 0, dj = along_s ? 0 : 1;
-    double rise = 0;
-    for (int i = 0; i + di < net.rows; ++i)
-        for (int j = 0; j + dj < net.cols; ++j) rise = std::max(rise, std::abs(z(i + di, j + dj) - z(i, j)));
-    return rise;
-}
-
 }  // namespace
 
 void grid_resolution(const BezierPatch& patch, double spacing, int& ns, int& nt) {
-    ProjectedNet net;
+    PieceNet net;
     project_net(patch, net);
     resolution_of(net, patch, spacing, ns, nt);
 }
@@ -206,7 +184,7 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
     if (pool_.empty()) pool_.resize(2);
     pool_[top++] = tiny.patch;
     depth_.assign(1, 0);
-    ProjectedNet net;  // the current piece's
+    PieceNet net;  // the current piece's
     while (top > 0) {
         piece_wholly_kept_ = false;  // sample_piece decides for the pieces it samples
         std::swap(piece_, pool_[--top]);
