@@ -45,28 +45,17 @@ const Cell* CellGrid::find(int ix, int iy) const {
 }
 
 void CellGrid::grow() {
-    slots_.assign(slots_.size() * 2, Slot{});
+    const std::vector<Slot> old = std::move(slots_);
+    slots_.assign(old.size() * 2, Slot{});
     mask_ = slots_.size() - 1;
     shift_ = 64 - log2_of(slots_.size());
-    for (std::size_t b = 0; b < blocks_.size(); ++b) {
-        // Any cell of the block names it.
-        const Cell* member = nullptr;
-        for (int index : blocks_[b].cell)
-            if (index >= 0) member = &cells_[static_cast<std::size_t>(index)];
-        const std::uint64_t k = block_key(member->ix, member->iy);
-        std::size_t slot = first_slot(k);
-        while (slots_[slot].block >= 0) slot = (slot + 1) & mask_;
-        slots_[slot] = {k, static_cast<int>(b)};
-    }
+    for (const Slot& entry : old)
+        if (entry.block >= 0) slots_[probe(entry.key)] = entry;
 }
 
 int CellGrid::make_block(std::uint64_t k) {
-    std::size_t slot = first_slot(k);
-    for (;; slot = (slot + 1) & mask_) {
-        const Slot& entry = slots_[slot];
-        if (entry.block < 0) break;
-        if (entry.key == k) return entry.block;
-    }
+    const std::size_t slot = probe(k);
+    if (slots_[slot].block >= 0) return slots_[slot].block;
     if ((blocks_.size() + 1) * 2 > slots_.size()) {
         grow();
         return make_block(k);

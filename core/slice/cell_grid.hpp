@@ -89,7 +89,7 @@ private:
         return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix >> block_bits)) << 32) |
                static_cast<std::uint32_t>(iy >> block_bits);
     }
-    // The cell's place among its block's 16.
+    // The cell's place among its block's block_cells.
     static int within_block(int ix, int iy) {
         constexpr int mask = (1 << block_bits) - 1;
         return (ix & mask) | ((iy & mask) << block_bits);
@@ -98,8 +98,10 @@ private:
     std::size_t first_slot(std::uint64_t k) const {
         return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> shift_);
     }
-    // The block's first entry in block_cells_, or −1 if it has none.
-    int find_block(std::uint64_t k) const;
+    // The slot holding block key k, or the empty slot where it would go.
+    std::size_t probe(std::uint64_t k) const;
+    // The block's index into blocks_, or −1 if the grid has no such block.
+    int find_block(std::uint64_t k) const { return slots_[probe(k)].block; }
     int make_block(std::uint64_t k);  // find_block, creating the block if absent
     void grow();
 
@@ -125,12 +127,10 @@ private:
     int last_block_ = -1;
 };
 
-inline int CellGrid::find_block(std::uint64_t k) const {
-    for (std::size_t slot = first_slot(k);; slot = (slot + 1) & mask_) {
-        const Slot& entry = slots_[slot];
-        if (entry.block < 0) return -1;
-        if (entry.key == k) return entry.block;
-    }
+inline std::size_t CellGrid::probe(std::uint64_t k) const {
+    std::size_t slot = first_slot(k);
+    while (slots_[slot].block >= 0 && slots_[slot].key != k) slot = (slot + 1) & mask_;
+    return slot;
 }
 
 inline int CellGrid::index_of(int ix, int iy) const {
