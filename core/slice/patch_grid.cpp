@@ -176,10 +176,9 @@ void PatchGrid::evaluate(const BezierPatch& patch, int ns, int nt, double z_plan
         basis_s_count_ = ns;
     }
     if (patch.degree_v != basis_t_degree_ || nt != basis_t_count_) {
-        basis_t_.resize(static_cast<std::size_t>(nt * cols));
         basis_t_lanes_.resize(static_cast<std::size_t>(nt * cols));
         for (int j = 0; j < nt; ++j) {
-            double* basis = &basis_t_[static_cast<std::size_t>(j * cols)];
+            double basis[kMaxDegree + 1];
             bernstein(patch.degree_v, static_cast<double>(j) / (nt - 1), basis);
             for (int b = 0; b < cols; ++b) basis_t_lanes_[static_cast<std::size_t>(b * nt + j)] = basis[b];
         }
@@ -280,7 +279,8 @@ void PatchGrid::evaluate_heights(double z_plane, double reach) {
     }
     // The columns' control heights (z and w of s ↦ S(s, t_j)).
     for (int j = 0; j < nt; ++j) {
-        const double* bt = &basis_t_[static_cast<std::size_t>(j * cols)];
+        double bt[kMaxDegree + 1];
+        basis_t_at(j, bt);
         for (int a = 0; a < rows; ++a) {
             double za = 0, wa = 0;
             for (int b = 0; b < cols; ++b) {
@@ -414,10 +414,15 @@ void patch_point_and_normal(const BezierPatch& patch, double s, double t, Vec3& 
 }
 
 
+void PatchGrid::basis_t_at(int j, double* out) const {
+    for (int b = 0; b < cols_; ++b) out[b] = basis_t_lanes_[static_cast<std::size_t>(b * nt_ + j)];
+}
+
 const Vec4* PatchGrid::column_curve(int j) {
     Vec4* out = &column_[static_cast<std::size_t>(j * rows_)];
     if (!has_column_[static_cast<std::size_t>(j)]) {
-        const double* bt = &basis_t_[static_cast<std::size_t>(j * cols_)];
+        double bt[kMaxDegree + 1];
+        basis_t_at(j, bt);
         for (int a = 0; a < rows_; ++a) {
             Vec4 sum{0, 0, 0, 0};
             for (int b = 0; b < cols_; ++b) sum = sum + patch_->cp(a, b) * bt[b];

@@ -59,16 +59,18 @@ public:
 private:
     const Vec4* row_curve(int i) const { return &partial_[static_cast<std::size_t>(i * cols_)]; }
     const Vec4* column_curve(int j);  // s ↦ S(s, t_j), rows_ coefficients
+    void basis_t_at(int j, double* out) const;  // B_b(t_j) for every b, into out[0 … cols_)
     // evaluate()'s sums for a net of kRows × kCols (0: the patch's own).
     template <int kRows, int kCols>
     void evaluate_heights(double z_plane, double reach);
 
     const BezierPatch* patch_ = nullptr;
     int ns_ = 0, nt_ = 0, rows_ = 0, cols_ = 0;
-    std::vector<double> basis_s_, basis_t_;
+    std::vector<double> basis_s_;  // [i * rows + a] = B_a(s_i)
     int basis_s_degree_ = -1, basis_s_count_ = 0;  // what basis_s_ holds
-    int basis_t_degree_ = -1, basis_t_count_ = 0;
-    std::vector<double> basis_t_lanes_;  // basis_t_ by function: [b * nt + j] = B_b(t_j)
+    // By function, so a row's loop over j reads it in order: [b * nt + j] = B_b(t_j).
+    std::vector<double> basis_t_lanes_;
+    int basis_t_degree_ = -1, basis_t_count_ = 0;  // what basis_t_lanes_ holds
     std::vector<Vec4> partial_;  // [i * cols + b]: contracted along s (row curves)
     std::vector<double> heights_;  // z − z_plane of every point, [i * nt + j]
     std::vector<Vec2> xy_;         // x, y of the points within reach (others unset)
