@@ -66,36 +66,6 @@ int CellGrid::make_block(std::uint64_t k) {
     return static_cast<int>(blocks_.size()) - 1;
 }
 
-Cell& CellGrid::at(int ix, int iy) {
-    const std::uint64_t k = block_key(ix, iy);
-    if (k != last_key_ || last_block_ < 0) {
-        last_block_ = make_block(k);
-        last_key_ = k;
-    }
-    int& index = blocks_[static_cast<std::size_t>(last_block_)].cell[within_block(ix, iy)];
-    if (index >= 0) return cells_[static_cast<std::size_t>(index)];
-    index = static_cast<int>(cells_.size());
-    Cell& cell = cells_.emplace_back();
-    cell.ix = ix;
-    cell.iy = iy;
-    return cell;
-}
-
-void CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_index,
-                          bool in_plane) {
-    if (std::abs(height) > tolerance) return;
-    Cell& cell = at(ix_of(p.x), iy_of(p.y));
-    if (height <= 0) cell.below = true;
-    if (height >= 0) cell.above = true;
-    if (height > 0) cell.off_above = true;
-    if (height < 0) cell.off_below = true;
-    if (in_plane) cell.in_plane = true;
-    if (cell.best_sample < 0 || std::abs(height) < std::abs(cell.best_height)) {
-        cell.best_sample = sample_index;
-        cell.best_height = height;
-    }
-}
-
 void CellGrid::classify_voxels() {
     for (Cell& cell : cells_) {
         if (cell.below && cell.above) cell.state = CellState::strong;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -71,7 +72,10 @@ public:
     int index_of(int ix, int iy) const;  // −1 if absent (inline below)
 
     // Records a sample at p with signed height (z − z_plane); marks voxels.
-    void add_sample(Vec2 p, double height, double tolerance, int sample_index, bool in_plane);
+    // Returns whether the cell changed: false when it already held a sample
+    // of the same side (below, on or above the plane, and in the plane or
+    // not) at least as near the plane, so the sample need not be kept.
+    bool add_sample(Vec2 p, double height, double tolerance, int sample_index, bool in_plane);
 
     std::vector<Cell>& cells() { return cells_; }
     const std::vector<Cell>& cells() const { return cells_; }
@@ -137,6 +141,43 @@ inline int CellGrid::index_of(int ix, int iy) const {
     const std::uint64_t k = block_key(ix, iy);
     const int block = k == last_key_ && last_block_ >= 0 ? last_block_ : find_block(k);
     return block < 0 ? -1 : blocks_[static_cast<std::size_t>(block)].cell[within_block(ix, iy)];
+}
+
+inline Cell& CellGrid::at(int ix, int iy) {
+    const std::uint64_t k = block_key(ix, iy);
+    if (k != last_key_ || last_block_ < 0) {
+        last_block_ = make_block(k);
+        last_key_ = k;
+    }
+    int& index = blocks_[static_cast<std::size_t>(last_block_)].cell[within_block(ix, iy)];
+    if (index >= 0) return cells_[static_cast<std::size_t>(index)];
+    index = static_cast<int>(cells_.size());
+    Cell& cell = cells_.emplace_back();
+    cell.ix = ix;
+    cell.iy = iy;
+    return cell;
+}
+
+inline bool CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_index,
+                          bool in_plane) {
+    if (std::abs(height) > tolerance) return false;
+    Cell& cell = at(ix_of(p.x), iy_of(p.y));
+    bool changed = false;
+    auto set = [&changed](bool& flag) {
+        changed |= !flag;
+        flag = true;
+    };
+    if (height <= 0) set(cell.below);
+    if (height >= 0) set(cell.above);
+    if (height > 0) set(cell.off_above);
+    if (height < 0) set(cell.off_below);
+    if (in_plane) set(cell.in_plane);
+    if (cell.best_sample < 0 || std::abs(height) < std::abs(cell.best_height)) {
+        cell.best_sample = sample_index;
+        cell.best_height = height;
+        changed = true;
+    }
+    return changed;
 }
 
 }  // namespace lamina

@@ -31,12 +31,16 @@ struct LayerSlicer::Engine {
     PatchIndex::Sweep sweep;
     PatchSampler sampler;
     LayerSamples samples;
-    CellGrid grid;
+    // Per body, the layer's cell grid, filled by the sampler as it samples
+    // (grid_in_use: reset for this layer).
+    std::vector<CellGrid> grids;
+    std::vector<bool> grid_in_use;
     CellNeighbours neighbours;
     ContourChainer chainer;
 
     Engine(const PatchIndex& i, const SliceSettings& s) : index(&i), settings(s), sweep(i) {}
     Layer slice(double z, SliceDiagnostics* diagnostics);
+    CellGrid& grid_of(int body);
     // The outlines of the in-plane tiny patches of faces not wholly in the
     // plane; `faces` receives each whole in-plane face's outline rings.
     std::vector<Ring> planar_outlines(const Model& model, double z, double tau,
@@ -126,12 +130,7 @@ void LayerSlicer::Engine::slice_body(int body, std::vector<Contour>& layer_conto
                                      SliceDiagnostics* diagnostics) {
     const double tau = settings.tolerance_mm;
     std::vector<Contour> contours = chainer.build(samples, body, tau);
-    grid.reset(tau);
-    for (std::size_t i = 0; i < samples.samples.size(); ++i) {
-        const Sample& s = samples.samples[i];
-        if (s.body == body)
-            grid.add_sample(s.position.xy(), s.height, tau, static_cast<int>(i), s.in_plane);
-    }
+    CellGrid& grid = grids[static_cast<std::size_t>(body)];
     std::vector<Vec2> specks;  // centres of the contours below the resolution
     for (const Contour& contour : contours) {
         Vec2 centre;
@@ -199,6 +198,15 @@ std::vector<Ring> LayerSlicer::Engine::planar_outlines(const Model& model, doubl
     return planar;
 }
 
+CellGrid& LayerSlicer::Engine::grid_of(int body) {
+    const auto b = static_cast<std::size_t>(body);
+    if (!grid_in_use[b]) {
+        grids[b].reset(settings.tolerance_mm);
+        grid_in_use[b] = true;
+    }
+    return grids[b];
+}
+
 Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     const double tau = settings.tolerance_mm;
     Layer layer;
@@ -207,12 +215,14 @@ Layer LayerSlicer::Engine::slice(double z, SliceDiagnostics* diagnostics) {
     samples.clear();
     std::set<int> bodies;
     const Model& model = index->model();
+    grids.resize(model.bodies.size());
+    grid_in_use.assign(model.bodies.size(), false);
     for (const TinyPatch* patch : active) {
         const Face& face = model.bodies[static_cast<std::size_t>(patch->body)]
                                .faces[static_cast<std::size_t>(patch->face)];
         std::size_t before = samples.samples.size() + samples.crossings.size() +
                              samples.footprints.size();
-        sampler.sample(*patch, face, z, tau, samples);
+        sampler.sample(*patch, face, z, tau, samples, grid_of(patch->body));
         if (samples.samples.size() + samples.crossings.size() + samples.footprints.size() > before)
             bodies.insert(patch->body);
     }

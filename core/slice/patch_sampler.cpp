@@ -7,7 +7,6 @@
 
 #include "core/nurbs/bezier_eval.hpp"
 #include "core/nurbs/knot_vector.hpp"
-#include "core/slice/cell_grid.hpp"
 #include "core/slice/patch_halving.hpp"
 #include "core/slice/planar_outline.hpp"
 #include "core/slice/projected_net.hpp"
@@ -164,20 +163,12 @@ bool PatchSampler::kept(const BezierPatch& piece, double s, double t) const {
 }
 
 void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plane,
-                          double tolerance, LayerSamples& out) {
-    // The cell cache speaks for the samples of one body already in `out`
-    // for this plane: a new plane, body or tolerance, or samples that came
-    // or went since this sampler's last call, start it afresh.
-    if (z_plane != z_ || tolerance != tau_ || tiny.body != cache_body_ ||
-        out.samples.size() != cache_sample_count_) {
-        start_cell_cache();
-        cache_body_ = tiny.body;
-    }
+                          double tolerance, LayerSamples& out, CellGrid& cells) {
+    cells_ = &cells;
     face_ = &face;
     tiny_ = &tiny;
     z_ = z_plane;
     tau_ = tolerance;
-    inverse_tau_ = 1.0 / tolerance;
     // A stack of pieces in reused patches (pool_[0 … top) are pending): halving
     // writes into kept buffers, so the subdivision allocates nothing.
     std::size_t top = 0;
@@ -221,7 +212,6 @@ void PatchSampler::sample(const TinyPatch& tiny, const Face& face, double z_plan
         }
         sample_piece(piece, std::max(ns, 2), std::max(nt, 2), out);
     }
-    cache_sample_count_ = out.samples.size();
 }
 
 namespace {
@@ -253,38 +243,16 @@ inline void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, 
     tt = std::clamp(whole.v1 > whole.v0 ? (v - whole.v0) / (whole.v1 - whole.v0) : t, 0.0, 1.0);
 }
 
-void PatchSampler::start_cell_cache() {
-    if (++cache_generation_ == 0) {  // wrapped: forget every entry
-        for (CachedCell& cell : cell_cache_) cell = CachedCell{};
-        cache_generation_ = 1;
-    }
-}
-
-inline bool PatchSampler::changes_cell(Vec3 p, double height) {
-    // The layer's cell grid (cell_grid.hpp, origin 0, cell size τ) marks a
-    // cell by the signs of its samples' heights and keeps the first sample
-    // nearest the plane: a later sample of the same cell with a sign already
-    // seen there and no nearer the plane changes nothing, and is not stored.
-    const int ix = cell_index(p.x, inverse_tau_);
-    const int iy = cell_index(p.y, inverse_tau_);
-    const unsigned sign = height < 0 ? 1u : height > 0 ? 4u : 2u;
-    const double nearness = std::abs(height);
-    const auto slot = static_cast<std::size_t>(
-        (static_cast<unsigned>(ix) * 73856093u ^ static_cast<unsigned>(iy) * 19349663u) &
-        (cell_cache_size - 1));
-    CachedCell& cell = cell_cache_[slot];
-    if (cell.generation == cache_generation_ && cell.ix == ix && cell.iy == iy) {
-        if ((cell.signs & sign) != 0 && nearness >= cell.nearest) return false;
-        cell.signs |= sign;
-        cell.nearest = std::min(cell.nearest, nearness);
-        return true;
-    }
-    cell = CachedCell{ix, iy, cache_generation_, sign, nearness};
-    return true;
+inline bool PatchSampler::records(Vec3 p, double height, bool in_plane, const LayerSamples& out) {
+    // The grid keeps, per cell, which sides of the plane its samples lie on
+    // and the first sample nearest the plane: a sample of a cell that already
+    // has its side and one at least as near changes nothing, and is not stored.
+    return cells_->add_sample(p.xy(), height, tau_, static_cast<int>(out.samples.size()), in_plane);
 }
 
 inline void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
                               double height, bool in_plane, LayerSamples& out) {
+    if (!records(position, height, in_plane, out)) return;
     double ts = 0, tt = 0;
     to_tiny(piece, s, t, ts, tt);
     out.samples.push_back(Sample{position, height, tiny_, ts, tt, tiny_->body, tiny_->face,
@@ -374,7 +342,7 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
             if (trimmed && !kept(piece, static_cast<double>(i) / (ns - 1), static_cast<double>(j) / (nt - 1)))
                 continue;
             const Vec3 p = grid_.at(i, j);
-            if (!changes_cell(p, height)) continue;
+            if (!records(p, height, false, out)) continue;
             Sample& sample = out.samples.emplace_back(base);
             sample.position = p;
             sample.height = height;
@@ -393,7 +361,7 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
     tangent_points(piece, z_, heights, ns, nt, tau_, near_, monotone, touch_points_);
     for (Vec2 st : touch_points_) {
         const Vec3 p = patch_point(piece, st.x, st.y);
-        if (kept(piece, st.x, st.y) && changes_cell(p, 0.0)) add_sample(piece, st.x, st.y, p, 0.0, false, out);
+        if (kept(piece, st.x, st.y)) add_sample(piece, st.x, st.y, p, 0.0, false, out);
     }
     // Crossings on grid edges: +1 side is height >= 0. Neighbouring grid
     // points lie at most 0.48 τ apart in space (grid_resolution's bound),
@@ -578,7 +546,7 @@ void PatchSampler::sample_border(const BezierPatch& piece, LayerSamples& out) {
             if (s == 0.5 && t == 0.5) continue;
             Vec3 p = patch_point(piece, s, t);
             double height = snap(p.z - z_);
-            if (std::abs(height) <= tau_ && kept(piece, s, t) && changes_cell(p, height))
+            if (std::abs(height) <= tau_ && kept(piece, s, t))
                 add_sample(piece, s, t, p, height, false, out);
         }
 }

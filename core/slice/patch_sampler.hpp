@@ -16,16 +16,17 @@
 // side of the plane hold no crossing and are sampled at their corners and
 // edge midpoints only (their samples only name WEAK cells; a face nearly
 // parallel to the plane would otherwise cost its whole area / τ²).
-// A sample that would change nothing in the layer's cell grid (its cell
-// already holding a sample of the same body, stored by this sampler for
-// this plane, with a height of the same sign at least as near the plane) is
-// not stored. One sampler per thread; scratch buffers are reused.
+// Each sample goes straight into its body's cell grid for the layer
+// (cell_grid.hpp); one that changes nothing there (its cell already holding
+// a sample of the same side at least as near the plane) is not stored. One
+// sampler per thread; scratch buffers are reused.
 #pragma once
 
 #include <vector>
 
 #include "core/model/model.hpp"
 #include "core/nurbs/bezier_patch.hpp"
+#include "core/slice/cell_grid.hpp"
 #include "core/slice/layer_samples.hpp"
 #include "core/slice/patch_grid.hpp"
 #include "core/slice/patch_index.hpp"
@@ -35,9 +36,11 @@ namespace lamina {
 class PatchSampler {
 public:
     // Appends the samples, crossings, links and footprints of `tiny` (of `face`)
-    // for the plane z = z_plane at tolerance τ to `out`.
+    // for the plane z = z_plane at tolerance τ to `out`, and records each
+    // sample in `cells`: the grid (cell size τ, origin 0) of the samples of
+    // tiny.body in `out` for this plane, reset whenever `out` is cleared.
     void sample(const TinyPatch& tiny, const Face& face, double z_plane, double tolerance,
-                LayerSamples& out);
+                LayerSamples& out, CellGrid& cells);
 
 private:
     void sample_piece(const BezierPatch& piece, int ns, int nt, LayerSamples& out);
@@ -72,25 +75,11 @@ private:
     // [i0, i1] × [j0, j1]: the grid cells that may hold crossings.
     void coarse_crossings(const BezierPatch& piece, bool lines_are_columns, int i0, int i1, int j0,
                           int j1, LayerSamples& out);
-    // False if a sample at p with this height would change nothing in the
-    // layer's cell grid after the samples stored so far (see .cpp).
-    bool changes_cell(Vec3 p, double height);
-    void start_cell_cache();  // forget the cells seen
+    // Records the sample about to become out.samples' next in cells_;
+    // false if it changes nothing there, and is then not to be stored.
+    bool records(Vec3 p, double height, bool in_plane, const LayerSamples& out);
 
-    // The cells the stored samples fell in (direct-mapped; an entry is valid
-    // while its generation is the current one).
-    struct CachedCell {
-        int ix = 0, iy = 0;
-        unsigned generation = 0;
-        unsigned signs = 0;  // of the heights seen: 1 below, 2 on, 4 above the plane
-        double nearest = 0;
-    };
-    static constexpr int cell_cache_size = 512;
-    CachedCell cell_cache_[cell_cache_size];
-    unsigned cache_generation_ = 0;
-    int cache_body_ = -1;                 // the body whose samples the cache describes
-    std::size_t cache_sample_count_ = 0;  // out.samples.size() after the last call
-
+    CellGrid* cells_ = nullptr;  // the grid of the body being sampled
     const Face* face_ = nullptr;
     const Face* in_plane_face_ = nullptr;  // face_in_plane's memory
     double in_plane_z_ = 0;
@@ -99,7 +88,6 @@ private:
     const TinyPatch* tiny_ = nullptr;
     double z_ = 0;
     double tau_ = 0;
-    double inverse_tau_ = 0;  // 1 / τ: the cell grid's cells (cell_index)
     PatchGrid grid_;
     std::vector<double> tiny_s_, tiny_t_;  // the grid lines' parameters on the tiny patch
     std::vector<int> near_;           // grid points within τ of the plane

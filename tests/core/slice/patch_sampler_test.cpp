@@ -18,6 +18,7 @@
 
 #include "core/geometry/ring_area.hpp"
 #include "core/nurbs/builders.hpp"
+#include "core/slice/cell_grid.hpp"
 #include "core/slice/layer_slicer.hpp"
 
 #include "core/slice/patch_grid.hpp"
@@ -227,8 +228,11 @@ TEST(TrimmedSampling, NoSampleOrCrossingLiesOutsideTheTrim) {
         for (const TinyPatch& tiny : index.all_tiny_patches()) {
             const Face& face = model.bodies[0].faces[static_cast<std::size_t>(tiny.face)];
             out.clear();
-            sampler.sample(tiny, face, 10, tau, out);
-            sampler.sample(tiny, face, 6, tau, out);
+            CellGrid cells_at_10, cells_at_6;  // each plane's samples' grid
+            cells_at_10.reset(tau);
+            cells_at_6.reset(tau);
+            sampler.sample(tiny, face, 10, tau, out, cells_at_10);
+            sampler.sample(tiny, face, 6, tau, out, cells_at_6);
             const NurbsSurface& s = face.surface;
             const double u_limit = along_u ? s.u_min() + 0.37 * (s.u_max() - s.u_min()) : s.u_max();
             const double v_limit = along_u ? s.v_max() : s.v_min() + 0.37 * (s.v_max() - s.v_min());
@@ -266,9 +270,11 @@ TEST(SamplerCrossings, CrossingsAtOnePointAreAllShareable) {
                 PatchIndex::Sweep sweep(index);
                 PatchSampler sampler;
                 LayerSamples out;
+                std::vector<CellGrid> grids(model.bodies.size());  // per body
+                for (CellGrid& grid : grids) grid.reset(tau);
                 for (const TinyPatch* tiny : sweep.advance_to(z))
                     sampler.sample(*tiny, model.bodies[static_cast<std::size_t>(tiny->body)].faces[static_cast<std::size_t>(tiny->face)],
-                                   z, tau, out);
+                                   z, tau, out, grids[static_cast<std::size_t>(tiny->body)]);
                 std::vector<std::size_t> order(out.crossings.size());
                 for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
                 auto position = [&](std::size_t k) { return out.crossings[k].position; };
