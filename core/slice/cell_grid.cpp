@@ -68,9 +68,9 @@ int CellGrid::make_block(std::uint64_t k) {
 
 void CellGrid::classify_voxels() {
     for (Cell& cell : cells_) {
-        if (cell.below && cell.above) cell.state = CellState::strong;
-        else if (cell.below) cell.state = CellState::weak_below;
-        else if (cell.above) cell.state = CellState::weak_above;
+        if (cell.below() && cell.above()) cell.state = CellState::strong;
+        else if (cell.below()) cell.state = CellState::weak_below;
+        else if (cell.above()) cell.state = CellState::weak_above;
         else cell.state = CellState::empty;
     }
 }

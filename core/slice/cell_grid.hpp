@@ -41,10 +41,10 @@ inline int cell_index(double offset, double inverse_cell_size) {
 
 struct Cell {
     int ix = 0, iy = 0;
-    bool below = false;      // lower voxel holds a sample
-    bool above = false;      // upper voxel holds a sample
-    bool off_above = false;  // holds a sample strictly above the plane (not on it)
-    bool off_below = false;  // holds a sample strictly below the plane
+    // The sides of the plane its samples lie on: side_below, side_on,
+    // side_above (add_sample sets them without a branch on the height).
+    static constexpr std::uint8_t side_below = 1, side_on = 2, side_above = 4;
+    std::uint8_t sides = 0;
     bool in_plane = false;   // holds a sample of a patch lying in the plane
     bool crossing = false;   // holds an exact crossing of a real contour
     bool gap_filled = false; // became strong by gap filling
@@ -52,6 +52,11 @@ struct Cell {
     int best_sample = -1;    // the sample with the smallest |height|
     int component = -1;      // set by separation
     double best_height = 0;
+
+    bool below() const { return (sides & (side_below | side_on)) != 0; }  // lower voxel holds a sample
+    bool above() const { return (sides & (side_on | side_above)) != 0; }  // upper voxel holds a sample
+    bool off_above() const { return (sides & side_above) != 0; }  // a sample strictly above the plane
+    bool off_below() const { return (sides & side_below) != 0; }  // a sample strictly below the plane
 };
 
 class CellGrid {
@@ -162,16 +167,15 @@ inline bool CellGrid::add_sample(Vec2 p, double height, double tolerance, int sa
                           bool in_plane) {
     if (std::abs(height) > tolerance) return false;
     Cell& cell = at(ix_of(p.x), iy_of(p.y));
-    bool changed = false;
-    auto set = [&changed](bool& flag) {
-        changed |= !flag;
-        flag = true;
-    };
-    if (height <= 0) set(cell.below);
-    if (height >= 0) set(cell.above);
-    if (height > 0) set(cell.off_above);
-    if (height < 0) set(cell.off_below);
-    if (in_plane) set(cell.in_plane);
+    // 1 << 0, 1 or 2 for below, on and above the plane.
+    const auto side = static_cast<std::uint8_t>(1u << (static_cast<unsigned>(height >= 0) +
+                                                      static_cast<unsigned>(height > 0)));
+    bool changed = (cell.sides & side) == 0;
+    cell.sides = static_cast<std::uint8_t>(cell.sides | side);
+    if (in_plane && !cell.in_plane) {
+        cell.in_plane = true;
+        changed = true;
+    }
     if (cell.best_sample < 0 || std::abs(height) < std::abs(cell.best_height)) {
         cell.best_sample = sample_index;
         cell.best_height = height;

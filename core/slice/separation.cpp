@@ -29,8 +29,8 @@ std::vector<CellComponent> separate_components(CellGrid& grid, const CellNeighbo
             Cell& cell = cells[static_cast<std::size_t>(index)];
             component.has_crossing |= cell.crossing;
             component.in_plane |= cell.in_plane;
-            component.off_above |= cell.off_above;
-            component.off_below |= cell.off_below;
+            component.off_above |= cell.off_above();
+            component.off_below |= cell.off_below();
             for (int j : neighbours.of(index)) {
                 if (j < 0) continue;
                 Cell& next = cells[static_cast<std::size_t>(j)];
