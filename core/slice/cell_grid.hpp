@@ -77,9 +77,9 @@ public:
     int index_of(int ix, int iy) const;  // −1 if absent (inline below)
 
     // Records a sample at p with signed height (z − z_plane); marks voxels.
-    // Returns whether the cell changed: false when it already held a sample
-    // of the same side (below, on or above the plane, and in the plane or
-    // not) at least as near the plane, so the sample need not be kept.
+    // Returns whether it became the cell's best sample (the first one nearest
+    // the plane), the only one a later step reads: one that did not need
+    // not be kept.
     bool add_sample(Vec2 p, double height, double tolerance, int sample_index, bool in_plane);
 
     std::vector<Cell>& cells() { return cells_; }
@@ -168,20 +168,13 @@ inline bool CellGrid::add_sample(Vec2 p, double height, double tolerance, int sa
     if (std::abs(height) > tolerance) return false;
     Cell& cell = at(ix_of(p.x), iy_of(p.y));
     // 1 << 0, 1 or 2 for below, on and above the plane.
-    const auto side = static_cast<std::uint8_t>(1u << (static_cast<unsigned>(height >= 0) +
-                                                      static_cast<unsigned>(height > 0)));
-    bool changed = (cell.sides & side) == 0;
-    cell.sides = static_cast<std::uint8_t>(cell.sides | side);
-    if (in_plane && !cell.in_plane) {
-        cell.in_plane = true;
-        changed = true;
-    }
-    if (cell.best_sample < 0 || std::abs(height) < std::abs(cell.best_height)) {
-        cell.best_sample = sample_index;
-        cell.best_height = height;
-        changed = true;
-    }
-    return changed;
+    cell.sides = static_cast<std::uint8_t>(
+        cell.sides | (1u << (static_cast<unsigned>(height >= 0) + static_cast<unsigned>(height > 0))));
+    cell.in_plane = cell.in_plane || in_plane;
+    if (cell.best_sample >= 0 && std::abs(height) >= std::abs(cell.best_height)) return false;
+    cell.best_sample = sample_index;
+    cell.best_height = height;
+    return true;
 }
 
 }  // namespace lamina

@@ -245,8 +245,8 @@ inline void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, 
 
 inline bool PatchSampler::records(Vec3 p, double height, bool in_plane, const LayerSamples& out) {
     // The grid keeps, per cell, which sides of the plane its samples lie on
-    // and the first sample nearest the plane: a sample of a cell that already
-    // has its side and one at least as near changes nothing, and is not stored.
+    // and the first sample nearest the plane: a sample no nearer than its
+    // cell's has its side recorded and is not stored.
     return cells_->add_sample(p.xy(), height, tau_, static_cast<int>(out.samples.size()), in_plane);
 }
 

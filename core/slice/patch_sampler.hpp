@@ -17,9 +17,9 @@
 // edge midpoints only (their samples only name WEAK cells; a face nearly
 // parallel to the plane would otherwise cost its whole area / τ²).
 // Each sample goes straight into its body's cell grid for the layer
-// (cell_grid.hpp); one that changes nothing there (its cell already holding
-// a sample of the same side at least as near the plane) is not stored. One
-// sampler per thread; scratch buffers are reused.
+// (cell_grid.hpp); one no nearer the plane than its cell's sample has only
+// its side recorded there, and is not stored. One sampler per thread;
+// scratch buffers are reused.
 #pragma once
 
 #include <vector>
@@ -76,7 +76,7 @@ private:
     void coarse_crossings(const BezierPatch& piece, bool lines_are_columns, int i0, int i1, int j0,
                           int j1, LayerSamples& out);
     // Records the sample about to become out.samples' next in cells_;
-    // false if it changes nothing there, and is then not to be stored.
+    // false if it is not its cell's nearest, and is then not to be stored.
     bool records(Vec3 p, double height, bool in_plane, const LayerSamples& out);
 
     CellGrid* cells_ = nullptr;  // the grid of the body being sampled
