@@ -81,6 +81,16 @@ public:
     // the plane), the only one a later step reads: one that did not need
     // not be kept.
     bool add_sample(Vec2 p, double height, double tolerance, int sample_index, bool in_plane);
+    // The side bit (Cell::sides) of a height.
+    static std::uint8_t side_of(double height) {
+        return static_cast<std::uint8_t>(
+            1u << (static_cast<unsigned>(height >= 0) + static_cast<unsigned>(height > 0)));
+    }
+    // Records samples of cell (ix, iy), within τ of the plane, folded: the
+    // union of their sides and the first of them nearest the plane (height).
+    // The same as add_sample of each in turn; returns whether the nearest
+    // became the cell's best sample, numbered sample_index.
+    bool add_samples(int ix, int iy, std::uint8_t sides, double height, int sample_index);
 
     std::vector<Cell>& cells() { return cells_; }
     const std::vector<Cell>& cells() const { return cells_; }
@@ -163,18 +173,21 @@ inline Cell& CellGrid::at(int ix, int iy) {
     return cell;
 }
 
-inline bool CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_index,
-                          bool in_plane) {
-    if (std::abs(height) > tolerance) return false;
-    Cell& cell = at(ix_of(p.x), iy_of(p.y));
-    // 1 << 0, 1 or 2 for below, on and above the plane.
-    cell.sides = static_cast<std::uint8_t>(
-        cell.sides | (1u << (static_cast<unsigned>(height >= 0) + static_cast<unsigned>(height > 0))));
-    cell.in_plane = cell.in_plane || in_plane;
+inline bool CellGrid::add_samples(int ix, int iy, std::uint8_t sides, double height, int sample_index) {
+    Cell& cell = at(ix, iy);
+    cell.sides = static_cast<std::uint8_t>(cell.sides | sides);
     if (cell.best_sample >= 0 && std::abs(height) >= std::abs(cell.best_height)) return false;
     cell.best_sample = sample_index;
     cell.best_height = height;
     return true;
+}
+
+inline bool CellGrid::add_sample(Vec2 p, double height, double tolerance, int sample_index,
+                                 bool in_plane) {
+    if (std::abs(height) > tolerance) return false;
+    const int ix = ix_of(p.x), iy = iy_of(p.y);
+    if (in_plane) at(ix, iy).in_plane = true;
+    return add_samples(ix, iy, side_of(height), height, sample_index);
 }
 
 }  // namespace lamina

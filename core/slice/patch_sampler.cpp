@@ -332,6 +332,27 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
     }
     const int near_first = grid_.first_col(), near_last = grid_.last_col();
     const Sample base{{}, 0, tiny_, 0, 0, tiny_->body, tiny_->face, face_->reversed, false};
+    // Neighbouring points of a row mostly fall in one cell: a run of them is
+    // folded (its sides, its first point nearest the plane) and recorded in
+    // the grid once, as recording each in turn would.
+    struct Run {
+        int ix = 0, iy = 0, j = 0;  // its cell; its nearest point's column
+        std::uint8_t sides = 0;     // 0: no run open
+        double height = 0;
+        Vec3 position;
+    } run;
+    auto close_run = [&](int i) {
+        if (run.sides == 0) return;
+        if (cells_->add_samples(run.ix, run.iy, run.sides, run.height, static_cast<int>(out.samples.size()))) {
+            Sample& sample = out.samples.emplace_back(base);
+            sample.position = run.position;
+            sample.height = run.height;
+            sample.s = tiny_s_[static_cast<std::size_t>(i)];
+            sample.t = tiny_t_[static_cast<std::size_t>(run.j)];
+        }
+        run.sides = 0;
+    };
+    const double inverse_tau = 1 / tau_;
     for (int i = grid_.first_row(); i <= grid_.last_row(); ++i) {
         if (!grid_.needed_row(i)) continue;  // wholly far from the plane: its side only
         const double* row = &heights[static_cast<std::size_t>(i * nt)];
@@ -342,13 +363,21 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
             if (trimmed && !kept(piece, static_cast<double>(i) / (ns - 1), static_cast<double>(j) / (nt - 1)))
                 continue;
             const Vec3 p = grid_.at(i, j);
-            if (!records(p, height, false, out)) continue;
-            Sample& sample = out.samples.emplace_back(base);
-            sample.position = p;
-            sample.height = height;
-            sample.s = tiny_s_[static_cast<std::size_t>(i)];
-            sample.t = tiny_t_[static_cast<std::size_t>(j)];
+            const int ix = cell_index(p.x, inverse_tau), iy = cell_index(p.y, inverse_tau);
+            if (run.sides != 0 && (ix != run.ix || iy != run.iy)) close_run(i);
+            if (run.sides == 0) {
+                run.ix = ix;
+                run.iy = iy;
+            } else if (std::abs(height) >= std::abs(run.height)) {
+                run.sides = static_cast<std::uint8_t>(run.sides | CellGrid::side_of(height));
+                continue;
+            }
+            run.sides = static_cast<std::uint8_t>(run.sides | CellGrid::side_of(height));
+            run.height = height;
+            run.j = j;
+            run.position = p;
         }
+        close_run(i);
     }
     // Every point within τ of the plane, and its neighbours, lie in the
     // window of needed rows and columns; points outside it are far, all of
