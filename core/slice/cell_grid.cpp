@@ -35,10 +35,6 @@ Vec2 CellGrid::centre(const Cell& cell) const {
     return {origin_.x + (cell.ix + 0.5) * cell_size_, origin_.y + (cell.iy + 0.5) * cell_size_};
 }
 
-Cell* CellGrid::find(int ix, int iy) {
-    int index = index_of(ix, iy);
-    return index < 0 ? nullptr : &cells_[static_cast<std::size_t>(index)];
-}
 const Cell* CellGrid::find(int ix, int iy) const {
     int index = index_of(ix, iy);
     return index < 0 ? nullptr : &cells_[static_cast<std::size_t>(index)];

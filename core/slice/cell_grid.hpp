@@ -71,7 +71,8 @@ public:
 
     // The cell at (ix, iy), created EMPTY if absent.
     Cell& at(int ix, int iy);
-    // The cell at (ix, iy) or nullptr.
+    // The cell at (ix, iy) or nullptr. The non-const form remembers the
+    // block, as at() does: a walk along a contour stays in one for many cells.
     Cell* find(int ix, int iy);
     const Cell* find(int ix, int iy) const;
     int index_of(int ix, int iy) const;  // −1 if absent (inline below)
@@ -156,6 +157,18 @@ inline int CellGrid::index_of(int ix, int iy) const {
     const std::uint64_t k = block_key(ix, iy);
     const int block = k == last_key_ && last_block_ >= 0 ? last_block_ : find_block(k);
     return block < 0 ? -1 : blocks_[static_cast<std::size_t>(block)].cell[within_block(ix, iy)];
+}
+
+inline Cell* CellGrid::find(int ix, int iy) {
+    const std::uint64_t k = block_key(ix, iy);
+    if (k != last_key_ || last_block_ < 0) {
+        const int block = find_block(k);
+        if (block < 0) return nullptr;
+        last_block_ = block;
+        last_key_ = k;
+    }
+    const int index = blocks_[static_cast<std::size_t>(last_block_)].cell[within_block(ix, iy)];
+    return index < 0 ? nullptr : &cells_[static_cast<std::size_t>(index)];
 }
 
 inline Cell& CellGrid::at(int ix, int iy) {
