@@ -123,15 +123,26 @@ std::vector<TinyPatch> PatchIndex::patches_near(double z) const {
 
 void PatchIndex::Sweep::restart() {
     pending_.clear();
+    free_slots_.clear();
+    for (std::size_t slot = pieces_.size(); slot > 0; --slot) free_slots_.push_back(static_cast<int>(slot - 1));
     live_.clear();
     next_root_ = 0;
 }
 
-void PatchIndex::Sweep::push_pending(PatchPiece piece) {
-    pending_.push_back(std::move(piece));
-    std::push_heap(pending_.begin(), pending_.end(), [](const PatchPiece& a, const PatchPiece& b) {
-        return a.bounds.min.z > b.bounds.min.z;
-    });
+int PatchIndex::Sweep::free_slot() {
+    if (free_slots_.empty()) {
+        pieces_.emplace_back();
+        return static_cast<int>(pieces_.size()) - 1;
+    }
+    const int slot = free_slots_.back();
+    free_slots_.pop_back();
+    return slot;
+}
+
+void PatchIndex::Sweep::push_pending(int slot) {
+    pending_.push_back(Pending{pieces_[static_cast<std::size_t>(slot)].bounds.min.z, slot});
+    std::push_heap(pending_.begin(), pending_.end(),
+                   [](const Pending& a, const Pending& b) { return a.min_z > b.min_z; });
 }
 
 const std::vector<const TinyPatch*>& PatchIndex::Sweep::advance_to(double z) {
@@ -145,25 +156,33 @@ const std::vector<const TinyPatch*>& PatchIndex::Sweep::advance_to(double z) {
     std::erase_if(live_, [below](const std::unique_ptr<TinyPatch>& p) { return p->bounds.max.z < below; });
     // Enter: Bezier patches the band has reached.
     const std::vector<PatchPiece>& roots = index_->roots_;
-    while (next_root_ < roots.size() && roots[next_root_].bounds.min.z <= above)
-        push_pending(roots[next_root_++]);
+    while (next_root_ < roots.size() && roots[next_root_].bounds.min.z <= above) {
+        const int slot = free_slot();
+        pieces_[static_cast<std::size_t>(slot)] = roots[next_root_++];
+        push_pending(slot);
+    }
     // Halve what the band reaches; a piece already below it is never needed again.
-    const auto higher_min = [](const PatchPiece& a, const PatchPiece& b) {
-        return a.bounds.min.z > b.bounds.min.z;
-    };
+    const auto higher_min = [](const Pending& a, const Pending& b) { return a.min_z > b.min_z; };
     const std::size_t kept = live_.size();  // sorted by lower_first
-    while (!pending_.empty() && pending_.front().bounds.min.z <= above) {
+    while (!pending_.empty() && pending_.front().min_z <= above) {
         std::pop_heap(pending_.begin(), pending_.end(), higher_min);
-        PatchPiece piece = std::move(pending_.back());
+        const int slot = pending_.back().slot;
         pending_.pop_back();
-        if (piece.bounds.max.z < below) continue;
-        if (is_tiny(piece, settings)) {
-            live_.push_back(std::make_unique<TinyPatch>(to_tiny(std::move(piece))));
+        if (pieces_[static_cast<std::size_t>(slot)].bounds.max.z < below) {
+            free_slots_.push_back(slot);
             continue;
         }
-        auto halves = halve(piece, settings);
-        push_pending(std::move(halves.first));
-        push_pending(std::move(halves.second));
+        if (is_tiny(pieces_[static_cast<std::size_t>(slot)], settings)) {
+            live_.push_back(std::make_unique<TinyPatch>(to_tiny(std::move(pieces_[static_cast<std::size_t>(slot)]))));
+            free_slots_.push_back(slot);
+            continue;
+        }
+        const int first = free_slot(), second = free_slot();  // before the references below
+        halve(pieces_[static_cast<std::size_t>(slot)], settings, pieces_[static_cast<std::size_t>(first)],
+              pieces_[static_cast<std::size_t>(second)]);
+        free_slots_.push_back(slot);
+        push_pending(first);
+        push_pending(second);
     }
     // The new tiny patches sorted among themselves, then merged with the
     // kept ones: live_ stays in lower_first order without sorting it whole.

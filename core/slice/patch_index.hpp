@@ -66,11 +66,21 @@ public:
         std::size_t held_pieces() const { return live_.size() + pending_.size(); }
 
     private:
+        // A pending piece: its lowest control height and where it is kept.
+        struct Pending {
+            double min_z;
+            int slot;
+        };
         void restart();
-        void push_pending(PatchPiece piece);
+        int free_slot();  // a slot of pieces_ to write a piece into
+        void push_pending(int slot);
 
         const PatchIndex* index_;
-        std::vector<PatchPiece> pending_;              // a min-heap on bounds.min.z
+        // The pending pieces stay in their slots while the heap orders small
+        // entries; a slot freed keeps its buffer for the next piece.
+        std::vector<PatchPiece> pieces_;
+        std::vector<int> free_slots_;
+        std::vector<Pending> pending_;                 // a min-heap on min_z
         std::vector<std::unique_ptr<TinyPatch>> live_;  // made, not yet left behind; lower_first order
         std::vector<const TinyPatch*> active_;
         std::size_t next_root_ = 0;  // first root (by min z) not yet pending

@@ -49,7 +49,8 @@ bool is_tiny(const PatchPiece& piece, const SliceSettings& settings) {
            flat_within(piece.patch, settings.tolerance_mm / 4);
 }
 
-std::pair<PatchPiece, PatchPiece> halve(const PatchPiece& piece, const SliceSettings& settings) {
+void halve(const PatchPiece& piece, const SliceSettings& settings, PatchPiece& first,
+           PatchPiece& second) {
     ProjectedNet net;
     project_points(piece.patch, net);
     // Too tall: across its rise (largest_rise), else along its longer control polygon.
@@ -62,11 +63,18 @@ std::pair<PatchPiece, PatchPiece> halve(const PatchPiece& piece, const SliceSett
     }
     // halve_into: de Casteljau at ½, the same sums as split_u / split_v at
     // 0.5 (so the same tiny patches), without their copies and scratch.
-    std::pair<PatchPiece, PatchPiece> halves{PatchPiece{{}, {}, piece.body, piece.face, piece.depth + 1},
-                                             PatchPiece{{}, {}, piece.body, piece.face, piece.depth + 1}};
-    halve_into(piece.patch, along_s >= along_t, halves.first.patch, halves.second.patch);
-    halves.first.bounds = control_bounds(halves.first.patch);
-    halves.second.bounds = control_bounds(halves.second.patch);
+    halve_into(piece.patch, along_s >= along_t, first.patch, second.patch);
+    for (PatchPiece* half : {&first, &second}) {
+        half->bounds = control_bounds(half->patch);
+        half->body = piece.body;
+        half->face = piece.face;
+        half->depth = piece.depth + 1;
+    }
+}
+
+std::pair<PatchPiece, PatchPiece> halve(const PatchPiece& piece, const SliceSettings& settings) {
+    std::pair<PatchPiece, PatchPiece> halves;
+    halve(piece, settings, halves.first, halves.second);
     return halves;
 }
 

@@ -30,5 +30,9 @@ bool is_tiny(const PatchPiece& piece, const SliceSettings& settings);
 
 // The two halves of a piece that is not tiny.
 std::pair<PatchPiece, PatchPiece> halve(const PatchPiece& piece, const SliceSettings& settings);
+// The same, written into `first` and `second` (reusing their buffers); they
+// must not be `piece`.
+void halve(const PatchPiece& piece, const SliceSettings& settings, PatchPiece& first,
+           PatchPiece& second);
 
 }  // namespace lamina
