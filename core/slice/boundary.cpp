@@ -60,14 +60,10 @@ std::vector<int> mark_touch_boundary(CellGrid& grid, const CellComponent& compon
     return boundary;
 }
 
-std::vector<int> mark_crossing_boundary(CellGrid& grid, const CellComponent& component) {
-    std::vector<int> boundary;
-    for (int index : component.cells) {
-        Cell& cell = grid.cells()[static_cast<std::size_t>(index)];
-        cell.state = cell.crossing ? CellState::boundary : CellState::repaired_exterior;
-        if (cell.crossing) boundary.push_back(index);
-    }
-    return boundary;
+void mark_crossing_boundaries(CellGrid& grid) {
+    for (Cell& cell : grid.cells())
+        if (cell.component == in_crossing_component)
+            cell.state = cell.crossing ? CellState::boundary : CellState::repaired_exterior;
 }
 
 }  // namespace lamina

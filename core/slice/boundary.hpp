@@ -19,6 +19,8 @@ namespace lamina {
 // Returns the BOUNDARY cells (indices into grid.cells()); may add EMPTY halo
 // cells to the grid (as EXTERIOR).
 std::vector<int> mark_touch_boundary(CellGrid& grid, const CellComponent& component);
-std::vector<int> mark_crossing_boundary(CellGrid& grid, const CellComponent& component);
+// Names the cells of every component with a crossing (those that
+// separate_crossing_free_components labels in_crossing_component).
+void mark_crossing_boundaries(CellGrid& grid);
 
 }  // namespace lamina

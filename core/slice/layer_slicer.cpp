@@ -143,12 +143,13 @@ void LayerSlicer::Engine::slice_body(int body, std::vector<Contour>& layer_conto
     grid.classify_voxels();
     neighbours.build(grid);
     fill_gaps(grid, neighbours);
-    std::vector<CellComponent> components = separate_components(grid, neighbours);
+    // The components with a crossing only have their cells labelled: their
+    // contours are the exact ones, and their cells are named only for the
+    // diagnostics (mark_crossing_boundaries below).
+    std::vector<CellComponent> components = separate_crossing_free_components(grid, neighbours);
     for (std::size_t id = 0; id < components.size(); ++id) {
         const CellComponent& component = components[id];
-        if (component.has_crossing) {
-            mark_crossing_boundary(grid, component);
-        } else if (component.in_plane) {
+        if (component.in_plane) {
             for (int cell : component.cells)
                 grid.cells()[static_cast<std::size_t>(cell)].state = CellState::boundary;
         } else if (component.kind == ContactKind::touch_above ||
@@ -169,6 +170,7 @@ void LayerSlicer::Engine::slice_body(int body, std::vector<Contour>& layer_conto
     }
     for (Contour& contour : contours) layer_contours.push_back(std::move(contour));
     if (diagnostics) {
+        mark_crossing_boundaries(grid);
         for (Cell& cell : grid.cells()) {
             if (cell.state == CellState::empty) cell.state = CellState::exterior;
             diagnostics->cells.push_back(CellView{cell.ix, cell.iy, cell.state});

@@ -28,4 +28,19 @@ struct CellComponent {
 std::vector<CellComponent> separate_components(CellGrid& grid, const CellNeighbours& neighbours);
 std::vector<CellComponent> separate_components(CellGrid& grid);
 
+// The label (Cell::component) separate_crossing_free_components gives every
+// cell of a component that holds a crossing.
+constexpr int in_crossing_component = -2;
+
+// What the slicer needs of separation: the contours come from the exact
+// crossings, so a component holding a crossing only needs its cells named.
+// Returns the components that hold no crossing, each as separate_components
+// gives it (its cells in the same order, the same flags and kind; ids
+// number these only), and labels every cell of the others
+// in_crossing_component without following them through their crossing
+// cells: the search starts from cells without a crossing only and stops
+// where it meets one. Cost: the STRONG cells without a crossing.
+std::vector<CellComponent> separate_crossing_free_components(CellGrid& grid,
+                                                             const CellNeighbours& neighbours);
+
 }  // namespace lamina

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <vector>
+
 namespace lamina {
 namespace {
 
@@ -110,6 +113,63 @@ TEST(Separation, StrongCellsWithSamplesOnBothSidesAndNoWeakNeighbourArePerpendic
     auto components = separate_components(grid);
     ASSERT_EQ(components.size(), 1u);
     EXPECT_EQ(components[0].kind, ContactKind::perpendicular);
+}
+
+// The slicer's form against the full separation, on random grids of named
+// cells with random crossings: the components without a crossing are the
+// same, cell for cell in the same order, with the same flags and kind; every
+// cell of a component with a crossing is labelled in_crossing_component, and
+// no other cell is.
+TEST(Separation, CrossingFreeComponentsAreTheFullSeparationsWithoutCrossings) {
+    std::mt19937 random(20261223);
+    const CellState states[] = {CellState::strong, CellState::weak_above, CellState::weak_below};
+    std::size_t crossing_free = 0, with_crossing = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        CellGrid full, fast;
+        full.reset(1);
+        fast.reset(1);
+        const int side = 4 + trial % 20;
+        std::uniform_int_distribution<int> coordinate(-side, side), state(0, 2), percent(0, 99);
+        for (int k = 0; k < side * side; ++k) {
+            const int ix = coordinate(random), iy = coordinate(random);
+            const CellState named = states[state(random)];
+            const bool crossing = percent(random) < 5, in_plane = percent(random) < 3;
+            for (CellGrid* grid : {&full, &fast}) {
+                Cell& cell = grid->at(ix, iy);
+                cell.state = named;
+                cell.crossing = crossing;
+                cell.in_plane = in_plane;
+            }
+        }
+        CellNeighbours neighbours;
+        neighbours.build(full);
+        const std::vector<CellComponent> all = separate_components(full, neighbours);
+        const std::vector<CellComponent> free = separate_crossing_free_components(fast, neighbours);
+        std::vector<const CellComponent*> expected;
+        for (const CellComponent& component : all) {
+            if (!component.has_crossing) expected.push_back(&component);
+            else ++with_crossing;
+        }
+        ASSERT_EQ(free.size(), expected.size()) << "trial " << trial;
+        crossing_free += free.size();
+        for (std::size_t c = 0; c < free.size(); ++c) {
+            EXPECT_EQ(free[c].cells, expected[c]->cells) << "trial " << trial;
+            EXPECT_EQ(free[c].kind, expected[c]->kind);
+            EXPECT_EQ(free[c].in_plane, expected[c]->in_plane);
+            EXPECT_EQ(free[c].weak_above_nearby, expected[c]->weak_above_nearby);
+            EXPECT_EQ(free[c].weak_below_nearby, expected[c]->weak_below_nearby);
+            EXPECT_FALSE(free[c].has_crossing);
+            for (int index : free[c].cells)
+                EXPECT_EQ(fast.cells()[static_cast<std::size_t>(index)].component, static_cast<int>(c));
+        }
+        for (std::size_t i = 0; i < full.cells().size(); ++i) {
+            const int label = full.cells()[i].component;
+            const bool in_crossing = label >= 0 && all[static_cast<std::size_t>(label)].has_crossing;
+            EXPECT_EQ(fast.cells()[i].component == in_crossing_component, in_crossing) << "trial " << trial;
+        }
+    }
+    EXPECT_GT(crossing_free, 100u) << "the grids have components of both kinds";
+    EXPECT_GT(with_crossing, 100u);
 }
 
 }  // namespace
