@@ -112,14 +112,16 @@ void mark_crossing_cells(CellGrid& grid, const Contour& contour, double tau) {
     const std::vector<Vec2>& points = contour.points;
     const std::size_t n = points.size();
     const std::size_t segments = contour.closed ? n : (n > 0 ? n - 1 : 0);
-    for (std::size_t k = 0; k < n; ++k) mark(points[k]);
+    // Each segment from its start, in steps of at most τ/2 (one step, its
+    // start alone, when it is shorter); an open contour's last point after.
     for (std::size_t k = 0; k < segments; ++k) {
-        const Vec2 a = points[k], b = points[(k + 1) % n];
+        const Vec2 a = points[k], b = points[k + 1 < n ? k + 1 : 0];
         const double length = distance(a, b);
-        if (!(length > tau / 2)) continue;  // both ends marked: within τ/2
-        const int steps = static_cast<int>(std::ceil(length / (tau / 2)));
+        const int steps = length > tau / 2 ? static_cast<int>(std::ceil(length / (tau / 2))) : 1;
+        mark(a);
         for (int step = 1; step < steps; ++step) mark(a + (b - a) * (static_cast<double>(step) / steps));
     }
+    if (segments < n) mark(points[n - 1]);
 }
 
 }  // namespace
