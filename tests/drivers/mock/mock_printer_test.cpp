@@ -133,15 +133,23 @@ std::vector<MockLogEntry> stream_ping_pong(const std::string& faults, int count)
     MockPrinterThread mock(fast(faults));
     mock.start();
     PtyClient host(mock.pty_path());
-    if (!host.wait_for_start()) return {};
+    // Generous waits: they only run out when something is wrong, and a busy
+    // machine (the test suite runs two at a time) can stall a thread a while.
+    if (!host.wait_for_start(10000ms)) {
+        ADD_FAILURE() << "no boot banner from the mock printer (" << faults << ")";
+        return {};
+    }
     long long n = 1;
     while (n <= count) {
         host.send_line(n,
                        "G1 X" + std::to_string(n % 100) + " Y" + std::to_string(n % 7) + " F60000");
         long long next = n + 1;
         while (true) {
-            auto line = host.read_line(2000ms);
-            if (!line) return {};
+            auto line = host.read_line(10000ms);
+            if (!line) {
+                ADD_FAILURE() << "no answer to line " << n << " within 10 s (" << faults << ")";
+                return {};
+            }
             if (line->rfind("Resend: ", 0) == 0) next = std::stoll(line->substr(8));
             if (*line == "ok") break;
         }
@@ -153,7 +161,7 @@ std::vector<MockLogEntry> stream_ping_pong(const std::string& faults, int count)
                 if (!it->is_fault()) return it->n == count;
             return false;
         },
-        2000ms);
+        10000ms);
     return mock.log();
 }
 
