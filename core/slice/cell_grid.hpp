@@ -33,8 +33,8 @@ inline int floor_index(double q) {
 // The index of the cell holding `offset` (a coordinate less the grid's
 // origin) when cells are 1 / inverse_cell_size wide: what CellGrid::ix_of
 // and iy_of give, for code that names a cell before the grid holds it (the
-// sampler's cache). A multiplication, not a division: a division's latency
-// stalled the sampler's inner loop.
+// sampler, folding a row's points by cell). A multiplication, not a
+// division: a division's latency stalled the sampler's inner loop.
 inline int cell_index(double offset, double inverse_cell_size) {
     return floor_index(offset * inverse_cell_size);
 }
