@@ -79,8 +79,8 @@ public:
 
     // Records a sample at p with signed height (z − z_plane); marks voxels.
     // Returns whether it became the cell's best sample (the first one nearest
-    // the plane), the only one a later step reads: one that did not need
-    // not be kept.
+    // the plane), the only sample a later step reads: one that did not
+    // become it need not be kept.
     bool add_sample(Vec2 p, double height, double tolerance, int sample_index, bool in_plane);
     // The side bit (Cell::sides) of a height.
     static std::uint8_t side_of(double height) {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <vector>
+
 namespace lamina {
 namespace {
 
@@ -79,6 +83,41 @@ TEST(CellGrid, EveryCellOfABlockAndOfItsNeighboursIsItsOwn) {
             EXPECT_EQ(cell->iy, iy);
             EXPECT_EQ(cell->best_sample, 100 * ix + iy);
         }
+}
+
+// add_samples folds a run of samples of one cell (the union of their sides,
+// the first of them nearest the plane) into one call: the cell ends as
+// adding each in turn leaves it, and the call says whether the run's nearest
+// sample became the cell's best, as the one add_sample that made it so did.
+TEST(CellGrid, AFoldedRunOfSamplesLeavesTheCellAsAddingEachInTurn) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> height(-0.1, 0.1);
+    std::uniform_int_distribution<int> length(1, 6), coin(0, 3);
+    for (int trial = 0; trial < 500; ++trial) {
+        CellGrid one_by_one, folded;
+        one_by_one.reset(0.1);
+        folded.reset(0.1);
+        int next = 0;  // sample numbers, the same in both grids
+        for (int run = 0; run < 4; ++run) {
+            std::vector<double> heights(static_cast<std::size_t>(length(random)));
+            for (double& h : heights) h = coin(random) == 0 ? 0.0 : height(random);  // some on the plane
+            bool became_best = false;
+            std::uint8_t sides = 0;
+            std::size_t nearest = 0;
+            for (std::size_t k = 0; k < heights.size(); ++k) {
+                became_best |= one_by_one.add_sample({0.05, 0.05}, heights[k], 0.1, next + static_cast<int>(k), false);
+                sides = static_cast<std::uint8_t>(sides | CellGrid::side_of(heights[k]));
+                if (std::abs(heights[k]) < std::abs(heights[nearest])) nearest = k;
+            }
+            EXPECT_EQ(folded.add_samples(0, 0, sides, heights[nearest], next + static_cast<int>(nearest)), became_best);
+            next += static_cast<int>(heights.size());
+            const Cell& a = *one_by_one.find(0, 0);
+            const Cell& b = *folded.find(0, 0);
+            EXPECT_EQ(a.sides, b.sides);
+            EXPECT_EQ(a.best_sample, b.best_sample);
+            EXPECT_EQ(a.best_height, b.best_height);
+        }
+    }
 }
 
 }  // namespace
