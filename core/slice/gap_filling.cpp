@@ -15,11 +15,19 @@ int fill_gaps(CellGrid& grid) {
 int fill_gaps(CellGrid& grid, const CellNeighbours& neighbours) {
     std::vector<int> promote;
     auto& cells = grid.cells();
+    // The WEAK_ABOVE cells, gathered without a branch (the states of
+    // neighbouring cells in memory are a coin toss to a branch predictor).
+    std::vector<int> weak_above(cells.size());
+    std::size_t weak_above_count = 0;
     for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i].state != CellState::weak_above) continue;
-        for (int j : neighbours.of(static_cast<int>(i)))
+        weak_above[weak_above_count] = static_cast<int>(i);
+        weak_above_count += static_cast<std::size_t>(cells[i].state == CellState::weak_above);
+    }
+    for (std::size_t k = 0; k < weak_above_count; ++k) {
+        const int i = weak_above[k];
+        for (int j : neighbours.of(i))
             if (j >= 0 && cells[static_cast<std::size_t>(j)].state == CellState::weak_below) {
-                promote.push_back(static_cast<int>(i));
+                promote.push_back(i);
                 promote.push_back(j);
             }
     }

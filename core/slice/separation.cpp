@@ -83,15 +83,26 @@ std::vector<CellComponent> separate_crossing_free_components(CellGrid& grid,
                                                              const CellNeighbours& neighbours) {
     std::vector<CellComponent> components;
     auto& cells = grid.cells();
-    for (Cell& cell : cells)
-        cell.component = cell.state == CellState::strong && cell.crossing ? in_crossing_component : -1;
+    // The seeds, in order: the STRONG cells without a crossing, gathered
+    // without a branch (the states of neighbouring cells in memory are a
+    // coin toss to a branch predictor).
+    std::vector<int> seeds(cells.size());
+    std::size_t seed_count = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        Cell& cell = cells[i];
+        const bool strong = cell.state == CellState::strong;
+        cell.component = strong && cell.crossing ? in_crossing_component : -1;
+        seeds[seed_count] = static_cast<int>(i);
+        seed_count += static_cast<std::size_t>(strong && !cell.crossing);
+    }
     std::vector<int> stack;
-    for (std::size_t seed = 0; seed < cells.size(); ++seed) {
-        if (cells[seed].state != CellState::strong || cells[seed].component != -1) continue;
+    for (std::size_t k = 0; k < seed_count; ++k) {
+        const int seed = seeds[k];
+        if (cells[static_cast<std::size_t>(seed)].component != -1) continue;  // in an earlier one
         const int id = static_cast<int>(components.size());
         bool met_crossing = false;
-        follow_component(cells, neighbours, static_cast<int>(seed), id, in_crossing_component,
-                         components.emplace_back(), met_crossing, stack);
+        follow_component(cells, neighbours, seed, id, in_crossing_component, components.emplace_back(),
+                         met_crossing, stack);
         if (met_crossing) {
             for (int index : components.back().cells)
                 cells[static_cast<std::size_t>(index)].component = in_crossing_component;
