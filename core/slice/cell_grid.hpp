@@ -32,9 +32,11 @@ inline int floor_index(double q) {
 
 // The index of the cell holding `offset` (a coordinate less the grid's
 // origin) when cells are 1 / inverse_cell_size wide: what CellGrid::ix_of
-// and iy_of give, for code that names a cell before the grid holds it (the
-// sampler, folding a row's points by cell). A multiplication, not a
-// division: a division's latency stalled the sampler's inner loop.
+// and iy_of give, for code that names a cell before the grid holds it, from
+// the grid's origin and inverse_cell_size kept in locals (the sampler's
+// inner loop, where the grid's members would be read again after every
+// store). A multiplication, not a division: a division's latency stalled
+// that loop.
 inline int cell_index(double offset, double inverse_cell_size) {
     return floor_index(offset * inverse_cell_size);
 }
@@ -63,6 +65,7 @@ class CellGrid {
 public:
     void reset(double cell_size, Vec2 origin = {});
     double cell_size() const { return cell_size_; }
+    double inverse_cell_size() const { return inverse_cell_size_; }
     Vec2 origin() const { return origin_; }
 
     int ix_of(double x) const { return cell_index(x - origin_.x, inverse_cell_size_); }

@@ -243,16 +243,13 @@ inline void PatchSampler::to_tiny(const BezierPatch& piece, double s, double t, 
     tt = std::clamp(whole.v1 > whole.v0 ? (v - whole.v0) / (whole.v1 - whole.v0) : t, 0.0, 1.0);
 }
 
-inline bool PatchSampler::records(Vec3 p, double height, bool in_plane, const LayerSamples& out) {
+inline void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
+                              double height, bool in_plane, LayerSamples& out) {
     // The grid keeps, per cell, which sides of the plane its samples lie on
     // and the first sample nearest the plane: a sample no nearer than its
     // cell's has its side recorded and is not stored.
-    return cells_->add_sample(p.xy(), height, tau_, static_cast<int>(out.samples.size()), in_plane);
-}
-
-inline void PatchSampler::add_sample(const BezierPatch& piece, double s, double t, Vec3 position,
-                              double height, bool in_plane, LayerSamples& out) {
-    if (!records(position, height, in_plane, out)) return;
+    if (!cells_->add_sample(position.xy(), height, tau_, static_cast<int>(out.samples.size()), in_plane))
+        return;
     double ts = 0, tt = 0;
     to_tiny(piece, s, t, ts, tt);
     out.samples.push_back(Sample{position, height, tiny_, ts, tt, tiny_->body, tiny_->face,
@@ -352,7 +349,9 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
         }
         run.sides = 0;
     };
-    const double inverse_tau = 1 / tau_;
+    // The cells' placing, as the grid's ix_of / iy_of (cell_index).
+    const Vec2 origin = cells_->origin();
+    const double inverse_cell = cells_->inverse_cell_size();
     for (int i = grid_.first_row(); i <= grid_.last_row(); ++i) {
         if (!grid_.needed_row(i)) continue;  // wholly far from the plane: its side only
         const double* row = &heights[static_cast<std::size_t>(i * nt)];
@@ -363,7 +362,8 @@ void PatchSampler::sample_piece(const BezierPatch& piece, int ns, int nt, LayerS
             if (trimmed && !kept(piece, static_cast<double>(i) / (ns - 1), static_cast<double>(j) / (nt - 1)))
                 continue;
             const Vec3 p = grid_.at(i, j);
-            const int ix = cell_index(p.x, inverse_tau), iy = cell_index(p.y, inverse_tau);
+            const int ix = cell_index(p.x - origin.x, inverse_cell);
+            const int iy = cell_index(p.y - origin.y, inverse_cell);
             if (run.sides != 0 && (ix != run.ix || iy != run.iy)) close_run(i);
             if (run.sides == 0) {
                 run.ix = ix;

@@ -37,8 +37,8 @@ class PatchSampler {
 public:
     // Appends the samples, crossings, links and footprints of `tiny` (of `face`)
     // for the plane z = z_plane at tolerance τ to `out`, and records each
-    // sample in `cells`: the grid (cell size τ, origin 0) of the samples of
-    // tiny.body in `out` for this plane, reset whenever `out` is cleared.
+    // sample in `cells`: the grid of the samples of tiny.body in `out` for
+    // this plane, reset whenever `out` is cleared.
     void sample(const TinyPatch& tiny, const Face& face, double z_plane, double tolerance,
                 LayerSamples& out, CellGrid& cells);
 
@@ -75,10 +75,6 @@ private:
     // [i0, i1] × [j0, j1]: the grid cells that may hold crossings.
     void coarse_crossings(const BezierPatch& piece, bool lines_are_columns, int i0, int i1, int j0,
                           int j1, LayerSamples& out);
-    // Records the sample about to become out.samples' next in cells_;
-    // false if it is not its cell's nearest, and is then not to be stored.
-    bool records(Vec3 p, double height, bool in_plane, const LayerSamples& out);
-
     CellGrid* cells_ = nullptr;  // the grid of the body being sampled
     const Face* face_ = nullptr;
     const Face* in_plane_face_ = nullptr;  // face_in_plane's memory

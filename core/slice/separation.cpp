@@ -63,12 +63,12 @@ std::vector<CellComponent> separate_components(CellGrid& grid, const CellNeighbo
     auto& cells = grid.cells();
     for (Cell& cell : cells) cell.component = -1;
     std::vector<int> stack;
-    bool never = false;  // no cell carries the stop label −3
+    bool met_crossing_label = false;  // never: every cell was labelled −1 above
     for (std::size_t seed = 0; seed < cells.size(); ++seed) {
         if (cells[seed].state != CellState::strong || cells[seed].component >= 0) continue;
         const int id = static_cast<int>(components.size());
-        follow_component(cells, neighbours, static_cast<int>(seed), id, -3, components.emplace_back(),
-                         never, stack);
+        follow_component(cells, neighbours, static_cast<int>(seed), id, in_crossing_component,
+                         components.emplace_back(), met_crossing_label, stack);
     }
     return components;
 }
